@@ -1,0 +1,949 @@
+/* ----------------------------------------------------------------------
+   MCA package for LAMMPS: pair_style mca (spec sections 2-4).
+
+   One time step (spec section 3), inside compute():
+     pass 0  kinematic_pass(): record management (initial links, new contacts,
+             separation), pair kinematics, each automaton's strain-increment
+             tensor (reverse comm), d theta (forward comm)
+     pass 1  force_pass(): elastic increments (5)-(6) with B = (K - 2G/3) d theta,
+             contact law, forces, torques, average stress tensor (7) (reverse comm)
+     finish_atoms(): 2D plane-strain sigma_zz, per-automaton store, energy
+------------------------------------------------------------------------- */
+
+#include "pair_mca.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_dummy.h"
+#include "fix_neigh_history.h"
+#include "fix_store_atom.h"
+#include "force.h"
+#include "mca_kernel.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace MCA_NS;
+
+namespace {
+enum { REV_DE, FWD_THETA, REV_STRESS, REV_COUNT };
+constexpr double SAFE_DT_FRACTION = 0.25;    // warn above this fraction of d/c_p
+constexpr double BIG_SIZE = 1.0e300;
+const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
+const char *const STORE_ID = "MCA_ATOM";
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  one_coeff = 1;
+  manybody_flag = 1;
+  no_virial_fdotr_compute = 1;
+  beyond_contact = 1;    // keep the history of stretched links across rebuilds
+  comm_forward = 2;
+  comm_reverse = 9;
+
+  packing = Packing::AUTO;
+  mass_scale = 1.0;
+  link_tol = 0.05;
+  cutoff_factor = 1.2;
+  links_made = 0;
+  dt_stable_estimate = 0.0;
+  dt_reported = 0.0;
+
+  type2mat = nullptr;
+  twoG = lam = bulk = shear = maxrad = nullptr;
+  rigid = nullptr;
+  mu = eta = nullptr;
+  ifcflag = linkinit = nullptr;
+
+  nmax = 0;
+  de = stress = counts = nullptr;
+  dtheta = theta = nullptr;
+  comm_stage = REV_DE;
+
+  fix_history = nullptr;
+  fix_store = nullptr;
+  // reserve the history fix's place in the fix list now (as pair granular does)
+  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY"));
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairMCA::~PairMCA()
+{
+  if (copymode) return;
+  if (modify->get_fix_by_id(std::string(HISTORY_ID) + "_DUMMY"))
+    modify->delete_fix(std::string(HISTORY_ID) + "_DUMMY");
+  if (modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
+  if (modify->get_fix_by_id(STORE_ID)) modify->delete_fix(STORE_ID);
+
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(mu);
+    memory->destroy(eta);
+    memory->destroy(ifcflag);
+    memory->destroy(linkinit);
+    delete[] type2mat;
+    delete[] twoG;
+    delete[] lam;
+    delete[] bulk;
+    delete[] shear;
+    delete[] rigid;
+    delete[] maxrad;
+  }
+  memory->destroy(de);
+  memory->destroy(stress);
+  memory->destroy(counts);
+  memory->destroy(dtheta);
+  memory->destroy(theta);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes + 1;
+  memory->create(setflag, n, n, "pair:setflag");
+  memory->create(cutsq, n, n, "pair:cutsq");
+  memory->create(mu, n, n, "pair:mu");
+  memory->create(eta, n, n, "pair:eta");
+  memory->create(ifcflag, n, n, "pair:ifcflag");
+  memory->create(linkinit, n, n, "pair:linkinit");
+  for (int i = 0; i < n; i++)
+    for (int j = 0; j < n; j++) {
+      setflag[i][j] = 0;
+      mu[i][j] = eta[i][j] = 0.0;
+      ifcflag[i][j] = linkinit[i][j] = 0;
+    }
+  type2mat = new int[n];
+  twoG = new double[n];
+  lam = new double[n];
+  bulk = new double[n];
+  shear = new double[n];
+  rigid = new int[n];
+  maxrad = new double[n];
+  for (int i = 0; i < n; i++) {
+    type2mat[i] = -1;
+    twoG[i] = lam[i] = bulk[i] = shear[i] = maxrad[i] = 0.0;
+    rigid[i] = 0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style mca [packing auto|hex|square|fcc|sc] [mass_scale S] [link_tol T] [cutoff F]
+------------------------------------------------------------------------- */
+
+void PairMCA::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "Pair style mca: keyword {} needs a value", key);
+    const std::string val = arg[iarg + 1];
+    if (key == "packing") {
+      if (val == "auto") packing = Packing::AUTO;
+      else if (val == "hex") packing = Packing::HEX;
+      else if (val == "square") packing = Packing::SQUARE;
+      else if (val == "fcc") packing = Packing::FCC;
+      else if (val == "sc") packing = Packing::SC;
+      else
+        error->all(FLERR, "Pair style mca: packing {} unknown (valid: auto hex square fcc sc)", val);
+      if (packing != Packing::AUTO && packing_dimension(packing) != domain->dimension)
+        error->all(FLERR, "Pair style mca: packing {} is {}D, but the simulation is {}D", val,
+                   packing_dimension(packing), domain->dimension);
+    } else if (key == "mass_scale") {
+      mass_scale = utils::numeric(FLERR, val, false, lmp);
+      if (!(mass_scale > 0.0) || !std::isfinite(mass_scale))
+        error->all(FLERR, "Pair style mca: mass_scale {} out of range (valid: > 0)", val);
+    } else if (key == "link_tol") {
+      link_tol = utils::numeric(FLERR, val, false, lmp);
+      if (!(link_tol >= 0.0 && link_tol < 0.5))
+        error->all(FLERR, "Pair style mca: link_tol {} out of range (valid: 0 <= T < 0.5)", val);
+    } else if (key == "cutoff") {
+      cutoff_factor = utils::numeric(FLERR, val, false, lmp);
+      if (!(cutoff_factor > 1.0 && cutoff_factor <= 3.0))
+        error->all(FLERR, "Pair style mca: cutoff {} out of range (valid: 1 < F <= 3)", val);
+    } else {
+      error->all(FLERR,
+                 "Pair style mca: unknown keyword {} (valid: packing mass_scale link_tol cutoff)",
+                 key);
+    }
+    iarg += 2;
+  }
+  if (cutoff_factor <= 1.0 + link_tol)
+    error->all(FLERR, "Pair style mca: cutoff {} must exceed 1 + link_tol = {}", cutoff_factor,
+               1.0 + link_tol);
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff * * file.mca name1 name2 ... (one material name per atom type)
+------------------------------------------------------------------------- */
+
+void PairMCA::coeff(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  const int ntypes = atom->ntypes;
+  if (narg != 3 + ntypes)
+    error->all(FLERR, "Pair coeff mca: expected * * file and {} material names (one per type), got {}",
+               ntypes, narg - 3);
+  if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
+    error->all(FLERR, "Pair coeff mca: the type arguments must be * *");
+
+  MaterialFile file(lmp, "pair mca");
+  file.read(arg[2]);
+  matfile = arg[2];
+  mat = file.materials;
+  const int nm = static_cast<int>(mat.size());
+  ifc.assign(nm * nm, Interface());
+  has_ifc.assign(nm * nm, 0);
+  for (int a = 0; a < nm; a++)
+    for (int b = 0; b < nm; b++) {
+      const Interface *f = file.find_interface(mat[a].name, mat[b].name);
+      if (f) {
+        ifc[a * nm + b] = *f;
+        has_ifc[a * nm + b] = 1;
+      }
+    }
+  for (int t = 1; t <= ntypes; t++) {
+    const int m = file.find_material(arg[2 + t]);
+    if (m < 0)
+      error->all(FLERR, "Pair coeff mca: type {} names material {} which is not in {}", t,
+                 arg[2 + t], matfile);
+    type2mat[t] = m;
+  }
+  set_type_parameters();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::set_type_parameters()
+{
+  const int ntypes = atom->ntypes;
+  const int nm = static_cast<int>(mat.size());
+  for (int t = 1; t <= ntypes; t++) {
+    const Material &m = mat[type2mat[t]];
+    twoG[t] = 2.0 * m.G;
+    lam[t] = m.lambda();
+    bulk[t] = m.K;
+    shear[t] = m.G;
+    rigid[t] = m.rigid ? 1 : 0;
+  }
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) {
+      const int k = type2mat[i] * nm + type2mat[j];
+      ifcflag[i][j] = has_ifc[k];
+      mu[i][j] = ifc[k].mu;
+      eta[i][j] = ifc[k].eta;
+      linkinit[i][j] = ifc[k].link_initial ? 1 : 0;
+      setflag[i][j] = 1;
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::init_style()
+{
+  if (strcmp(update->unit_style, "si") != 0)
+    error->all(FLERR, "Pair style mca requires units si, not units {}", update->unit_style);
+  if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
+    error->all(FLERR, "Pair style mca requires atom_style sphere (radius, rmass, omega, torque)");
+  if (comm->ghost_velocity == 0)
+    error->all(FLERR, "Pair style mca requires ghost atoms to store velocity: use comm_modify vel yes");
+  if (packing != Packing::AUTO && packing_dimension(packing) != domain->dimension)
+    error->all(FLERR, "Pair style mca: packing {} is {}D, but the simulation is {}D",
+               packing_name(packing), packing_dimension(packing), domain->dimension);
+  if (domain->dimension == 2 && domain->zperiodic == 0)
+    error->all(FLERR, "Pair style mca: 2D needs a periodic z dimension (LAMMPS 2D convention)");
+
+  // sizes: every automaton has a positive radius; per-type largest radius for the cutoffs
+  const int ntypes = atom->ntypes;
+  std::vector<double> rmax(ntypes + 1, 0.0), dmin(ntypes + 1, BIG_SIZE);
+  double *radius = atom->radius;
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(radius[i] > 0.0) || !std::isfinite(radius[i]))
+      error->one(FLERR, "Pair style mca: atom {} has radius {} (valid: > 0 m)", atom->tag[i],
+                 radius[i]);
+    rmax[type[i]] = MAX(rmax[type[i]], radius[i]);
+    dmin[type[i]] = MIN(dmin[type[i]], 2.0 * radius[i]);
+  }
+  MPI_Allreduce(rmax.data(), maxrad, ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  std::vector<double> dmin_all(ntypes + 1);
+  MPI_Allreduce(dmin.data(), dmin_all.data(), ntypes + 1, MPI_DOUBLE, MPI_MIN, world);
+  double rall = 0.0;
+  for (int t = 1; t <= ntypes; t++) rall = MAX(rall, maxrad[t]);
+  for (int t = 1; t <= ntypes; t++)
+    if (maxrad[t] == 0.0) maxrad[t] = rall;    // a type without atoms (yet)
+
+  // per-pair history and per-automaton store, with fixed IDs (restart matching)
+  if (!fix_history) {
+    fix_history = dynamic_cast<FixNeighHistory *>(
+        modify->replace_fix(std::string(HISTORY_ID) + "_DUMMY",
+                            fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, (int) NHISTORY), 1));
+    fix_history->pair = this;
+    fix_dummy = nullptr;
+  }
+  if (!fix_store) {
+    fix_store = dynamic_cast<FixStoreAtom *>(
+        modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", STORE_ID, (int) NSTORE)));
+  }
+  neighbor->add_request(this, NeighConst::REQ_HISTORY);
+
+  if (packing != Packing::AUTO) {
+    set_cell(packing);
+    set_masses();
+  }
+
+  // time-step check: the stable estimate min(d) / c_p, c_p = sqrt((K + 4G/3) / rho)
+  dt_stable_estimate = BIG_SIZE;
+  for (int t = 1; t <= ntypes; t++) {
+    if (dmin_all[t] >= BIG_SIZE) continue;
+    const Material &m = mat[type2mat[t]];
+    if (m.rigid) continue;
+    const double cp = std::sqrt(m.p_modulus() / (mass_scale * m.density));
+    dt_stable_estimate = MIN(dt_stable_estimate, dmin_all[t] / cp);
+  }
+  if (dt_stable_estimate < BIG_SIZE) {
+    const double dt = update->dt;
+    if (comm->me == 0 && dt != dt_reported)
+      utils::logmesg(lmp, "pair mca: stable time step estimate min(d)/c_p = {:.6g} s, dt = {:.6g} s "
+                          "({:.3g} of it)\n", dt_stable_estimate, dt, dt / dt_stable_estimate);
+    if (dt > dt_stable_estimate)
+      error->all(FLERR, "Pair style mca: timestep {} s exceeds the stable estimate min(d)/c_p = {} s",
+                 dt, dt_stable_estimate);
+    if (dt > SAFE_DT_FRACTION * dt_stable_estimate && comm->me == 0 && dt != dt_reported)
+      error->warning(FLERR, "Pair style mca: timestep {} s is above {} of the stable estimate {} s",
+                     dt, SAFE_DT_FRACTION, dt_stable_estimate);
+    dt_reported = dt;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairMCA::init_one(int i, int j)
+{
+  if (setflag[i][j] == 0) error->all(FLERR, "Pair mca: all pair coeffs are not set");
+  return cutoff_factor * (maxrad[i] + maxrad[j]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::set_cell(Packing p)
+{
+  packing = p;
+  cell = packing_cell(p);
+}
+
+double PairMCA::cell_volume(int i) const
+{
+  return cell.cell_volume(2.0 * atom->radius[i]);
+}
+
+double **PairMCA::store() const
+{
+  return fix_store ? fix_store->astore : nullptr;
+}
+
+/* ----------------------------------------------------------------------
+   mass of each automaton = mass_scale * density * Omega_i (spec section 8)
+------------------------------------------------------------------------- */
+
+void PairMCA::set_masses()
+{
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    rmass[i] = mass_scale * mat[type2mat[type[i]]].density * cell_volume(i);
+}
+
+/* ----------------------------------------------------------------------
+   First setup: count each automaton's initial-link candidates; the largest count
+   identifies the packing (auto) or must not exceed the given packing's.
+------------------------------------------------------------------------- */
+
+void PairMCA::detect_packing()
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *type = atom->type;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) counts[i][0] = 0.0;
+
+  const double tol2 = (1.0 + link_tol) * (1.0 + link_tol);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      if (type[i] != type[j] && !linkinit[type[i]][type[j]]) continue;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double r0 = radius[i] + radius[j];
+      if (dx * dx + dy * dy + dz * dz <= r0 * r0 * tol2) {
+        counts[i][0] += 1.0;
+        counts[j][0] += 1.0;
+      }
+    }
+  }
+  if (force->newton_pair) {
+    comm_stage = REV_COUNT;
+    comm->reverse_comm(this, 1);
+  }
+  int cmax = 0;
+  for (int i = 0; i < atom->nlocal; i++) cmax = MAX(cmax, static_cast<int>(counts[i][0]));
+  int call = 0;
+  MPI_Allreduce(&cmax, &call, 1, MPI_INT, MPI_MAX, world);
+
+  const int dim = domain->dimension;
+  if (packing == Packing::AUTO) {
+    Packing p = Packing::AUTO;
+    if (dim == 2 && call == 6) p = Packing::HEX;
+    else if (dim == 2 && call == 4) p = Packing::SQUARE;
+    else if (dim == 3 && call == 12) p = Packing::FCC;
+    else if (dim == 3 && call == 6) p = Packing::SC;
+    if (p == Packing::AUTO)
+      error->all(FLERR,
+                 "Pair style mca: cannot detect the packing: the most linked automaton has {} "
+                 "neighbours within link_tol {} (valid in {}D: {}); use pair_style mca packing ...",
+                 call, link_tol, dim, dim == 2 ? "hex 6, square 4" : "fcc 12, sc 6");
+    set_cell(p);
+    set_masses();
+    if (comm->me == 0)
+      utils::logmesg(lmp, "pair mca: packing {} detected (coordination {})\n", packing_name(p),
+                     call);
+  } else if (call > packing_coordination(packing)) {
+    error->all(FLERR,
+               "Pair style mca: an automaton has {} neighbours within link_tol {}, more than the "
+               "{} of packing {}: automata overlap",
+               call, link_tol, packing_coordination(packing), packing_name(packing));
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::grow_scratch()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(de);
+  memory->destroy(stress);
+  memory->destroy(counts);
+  memory->destroy(dtheta);
+  memory->destroy(theta);
+  memory->create(de, nmax, 6, "pair:mca:de");
+  memory->create(stress, nmax, 6, "pair:mca:stress");
+  memory->create(counts, nmax, 3, "pair:mca:counts");
+  memory->create(dtheta, nmax, "pair:mca:dtheta");
+  memory->create(theta, nmax, "pair:mca:theta");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMCA::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_scratch();
+  // history changes only in real steps, never in setup (every run and run 0)
+  const bool update_state = (update->setupflag == 0);
+
+  if (!links_made) detect_packing();
+  const bool first_links = !links_made;
+  kinematic_pass(update_state);
+  links_made = 1;
+  force_pass(update_state);
+  finish_atoms(update_state, first_links);
+}
+
+/* ----------------------------------------------------------------------
+   Record of one pair in canonical orientation (a = lower tag). FixNeighHistory
+   negates a record when it hands it to the other atom; H_MARK undoes that.
+------------------------------------------------------------------------- */
+
+static inline void canonical_record(double *h)
+{
+  if (h[PairMCA::H_MARK] < 0.0)
+    for (int k = 0; k < PairMCA::NHISTORY; k++) h[k] = -h[k];
+}
+
+/* ----------------------------------------------------------------------
+   contact point (spec section 4): q = d/2 (1 + eps) from the strain split, scaled so
+   that q_a + q_b = r exactly (the torques then conserve angular momentum)
+------------------------------------------------------------------------- */
+
+static inline void contact_arms(const double *h, double ra, double rb, double r, double &qa,
+                                double &qb)
+{
+  const double pa = ra * (1.0 + h[PairMCA::H_EPSA]);
+  const double pb = rb * (1.0 + h[PairMCA::H_EPSB]);
+  const double s = r / (pa + pb);
+  qa = pa * s;
+  qb = pb * s;
+}
+
+/* ----------------------------------------------------------------------
+   pass 0: records and kinematics; strain-increment tensor of each automaton
+   de^i = (1/Omega_i) sum_j S0_ij q_ij n (x) [de_ij n + dgamma_ij]   (spec section 4)
+------------------------------------------------------------------------- */
+
+void PairMCA::kinematic_pass(bool update_state)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  const int nall = atom->nlocal + atom->nghost;
+  const double dt = update->dt;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthist = fix_history->firstvalue;
+
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 6; k++) de[i][k] = 0.0;
+
+  const double tol2 = (1.0 + link_tol) * (1.0 + link_tol);
+  PairKinematics kin;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int itype = type[i];
+    int *jlist = list->firstneigh[i];
+    int *touch = firsttouch[i];
+    double *allhist = firsthist[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const int jtype = type[j];
+      if (rigid[itype] && rigid[jtype]) continue;    // tool-tool pairs carry nothing
+      double *h = &allhist[NHISTORY * jj];
+      const bool flip = tag[i] > tag[j];
+      const int a = flip ? j : i, b = flip ? i : j;
+      const double dx[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      const double r0 = radius[a] + radius[b];
+
+      if (touch[jj]) {
+        canonical_record(h);
+        const double klink = h[H_KLINK];
+        const bool gone = (klink == 0.0) ? (rsq >= r0 * r0) : (rsq >= cutsq[itype][jtype]);
+        if (gone) {    // contact separated, or link stretched out of range
+          touch[jj] = 0;
+          for (int k = 0; k < NHISTORY; k++) h[k] = 0.0;
+          continue;
+        }
+      } else {
+        if (rsq >= r0 * r0 * tol2) continue;
+        const bool linkable = !links_made && (itype == jtype || linkinit[itype][jtype]);
+        if (!linkable && rsq >= r0 * r0) continue;
+        for (int k = 0; k < NHISTORY; k++) h[k] = 0.0;
+        h[H_MARK] = 1.0;
+        h[H_KLINK] = linkable ? 1.0 : 0.0;
+        h[H_S0] = cell.face_area(r0);
+        // stress-free start in the current geometry: q_a + q_b = r
+        h[H_EPSA] = h[H_EPSB] = std::sqrt(rsq) / r0 - 1.0;
+        touch[jj] = 1;
+        if (!linkable && !ifcflag[itype][jtype])
+          error->one(FLERR,
+                     "Pair style mca: automata {} and {} touch, but the material file has no "
+                     "interface block {} {}",
+                     tag[a], tag[b], mat[MIN(type2mat[itype], type2mat[jtype])].name,
+                     mat[MAX(type2mat[itype], type2mat[jtype])].name);
+      }
+      if (!update_state) continue;
+
+      const double r = std::sqrt(rsq);
+      double qa, qb;
+      contact_arms(h, radius[a], radius[b], r, qa, qb);
+      pair_kinematics(dx, r, v[a], v[b], omega[a], omega[b], radius[a] * (1.0 + h[H_EPSA]),
+                      radius[b] * (1.0 + h[H_EPSB]), dt, kin);
+      const double r0inv = 1.0 / r0;
+      const double e[3] = {(kin.dr * kin.n[0] + kin.dl[0]) * r0inv,
+                           (kin.dr * kin.n[1] + kin.dl[1]) * r0inv,
+                           (kin.dr * kin.n[2] + kin.dl[2]) * r0inv};
+      const double S0 = h[H_S0];
+      add_face_tensor(de[a], S0 * qa / cell_volume(a), kin.n, e);
+      add_face_tensor(de[b], S0 * qb / cell_volume(b), kin.n, e);
+    }
+  }
+  // in setup de is zero: nothing below changes the state
+  if (force->newton_pair && update_state) {
+    comm_stage = REV_DE;
+    comm->reverse_comm(this, 6);
+  }
+  double **s = fix_store->astore;
+  const int twod = (domain->dimension == 2);
+  for (int i = 0; i < atom->nlocal; i++) {
+    dtheta[i] = de[i][0] + de[i][1] + (twod ? 0.0 : de[i][2]);
+    s[i][S_DTHETA] = dtheta[i];
+    s[i][S_THETA] += dtheta[i];
+    s[i][S_EPSEQ] += equivalent_strain(de[i]);
+    theta[i] = s[i][S_THETA];
+  }
+  comm_stage = FWD_THETA;
+  comm->forward_comm(this, 2);
+}
+
+/* ----------------------------------------------------------------------
+   pass 1: elastic increments (5)-(6), contact law, forces, torques, tensor (7)
+------------------------------------------------------------------------- */
+
+void PairMCA::force_pass(bool update_state)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **f = atom->f, **torque = atom->torque;
+  double *radius = atom->radius;
+  tagint *tag = atom->tag;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const double dt = update->dt;
+  int **firsttouch = fix_history->firstflag;
+  double **firsthist = fix_history->firstvalue;
+
+  for (int i = 0; i < nall; i++) {
+    for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
+    counts[i][0] = counts[i][1] = counts[i][2] = 0.0;
+  }
+  PairKinematics kin;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    int *jlist = list->firstneigh[i];
+    int *touch = firsttouch[i];
+    double *allhist = firsthist[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      if (!touch[jj]) continue;
+      const int j = jlist[jj] & NEIGHMASK;
+      double *h = &allhist[NHISTORY * jj];
+      const bool flip = tag[i] > tag[j];
+      const int a = flip ? j : i, b = flip ? i : j;
+      const int ta = type[a], tb = type[b];
+      const double dx[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
+      const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
+      double qa, qb;
+      double *taul = &h[H_TAUL], *tauc = &h[H_TAUC];
+      const double klink = h[H_KLINK];
+      double vt[3] = {0.0, 0.0, 0.0};
+
+      if (update_state) {
+        pair_kinematics(dx, r, v[a], v[b], omega[a], omega[b], radius[a] * (1.0 + h[H_EPSA]),
+                        radius[b] * (1.0 + h[H_EPSB]), dt, kin);
+        // eq. (6): tau follows the contact plane and the pair's spin about n
+        const double twist = 0.5 * dt *
+            ((omega[a][0] + omega[b][0]) * kin.n[0] + (omega[a][1] + omega[b][1]) * kin.n[1] +
+             (omega[a][2] + omega[b][2]) * kin.n[2]);
+        rotate_tangential(taul, kin.n, twist);
+        rotate_tangential(tauc, kin.n, twist);
+
+        // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
+        const double aa = twoG[ta], ab = twoG[tb];
+        const double da = 2.0 * radius[a], db = 2.0 * radius[b];
+        const double Ba = lam[ta] * dtheta[a], Bb = lam[tb] * dtheta[b];
+        const double dsig = normal_increment(aa, ab, da, db, kin.dr, Ba, Bb);
+        h[H_EPSA] += strain_share(dsig, Ba, aa);
+        h[H_EPSB] += strain_share(dsig, Bb, ab);
+        h[H_SIGMA] += dsig;
+        // eq. (6)
+        const double kt = tangential_stiffness(aa, ab, da, db);
+        for (int d = 0; d < 3; d++) {
+          taul[d] += kt * kin.dl[d];
+          tauc[d] += kt * kin.dl[d];
+          vt[d] = kin.vt[d];
+        }
+        // contact: compression only, Coulomb friction on the unlinked part
+        if (klink == 0.0 && h[H_SIGMA] > 0.0) h[H_SIGMA] = 0.0;
+        if (klink < 1.0) coulomb_limit(tauc, MIN(h[H_SIGMA], 0.0), mu[ta][tb]);
+      }
+
+      const double rinv = 1.0 / r;
+      const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
+      const double S0 = h[H_S0];
+      const double sigma = h[H_SIGMA];
+      // linked part on S0 k_link, contact part on S0 (1 - k_link)
+      const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
+      const double visc = (klink < 1.0) ? eta[ta][tb] : 0.0;
+      double F[3];
+      for (int d = 0; d < 3; d++)
+        F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * vt[d]));
+
+      contact_arms(h, radius[a], radius[b], r, qa, qb);
+      const double nxF[3] = {n[1] * F[2] - n[2] * F[1], n[2] * F[0] - n[0] * F[2],
+                             n[0] * F[1] - n[1] * F[0]};
+      if (newton_pair || a < nlocal) {
+        f[a][0] += F[0];
+        f[a][1] += F[1];
+        f[a][2] += F[2];
+        torque[a][0] += qa * nxF[0];
+        torque[a][1] += qa * nxF[1];
+        torque[a][2] += qa * nxF[2];
+      }
+      if (newton_pair || b < nlocal) {
+        f[b][0] -= F[0];
+        f[b][1] -= F[1];
+        f[b][2] -= F[2];
+        torque[b][0] += qb * nxF[0];
+        torque[b][1] += qb * nxF[1];
+        torque[b][2] += qb * nxF[2];
+      }
+      add_face_tensor(stress[a], qa / cell_volume(a), n, F);
+      add_face_tensor(stress[b], qb / cell_volume(b), n, F);
+      if (klink > 0.0) {
+        counts[a][0] += 1.0;
+        counts[b][0] += 1.0;
+        counts[a][2] += S0 * klink;
+        counts[b][2] += S0 * klink;
+      } else {
+        counts[a][1] += 1.0;
+        counts[b][1] += 1.0;
+      }
+      if (eflag_either) {
+        // stored elastic energy of the pair's springs: the stored sigma less its mean-stress
+        // part sigma_B (the volumetric energy is the automata's, see finish_atoms)
+        const double aa = twoG[ta], ab = twoG[tb];
+        const double da = 2.0 * radius[a], db = 2.0 * radius[b];
+        const double wa = ab * da, wb = aa * db;
+        const double sB = (wa * lam[ta] * theta[a] + wb * lam[tb] * theta[b]) / (wa + wb);
+        const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
+        const double ss = sigma - sB;
+        const double e = S0 * (wn * ss * ss + klink * dot3(taul, taul) + (1.0 - klink) * dot3(tauc, tauc)) /
+            (2.0 * tangential_stiffness(aa, ab, da, db));
+        const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
+        const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;
+        if (eflag_global) eng_vdwl += ea + eb;
+        if (eflag_atom) {
+          eatom[a] += ea;
+          eatom[b] += eb;
+        }
+      }
+      if (evflag) {
+        // force on i and x_i - x_j
+        const double sgn = flip ? -1.0 : 1.0;
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, sgn * F[0], sgn * F[1], sgn * F[2],
+                     -sgn * dx[0], -sgn * dx[1], -sgn * dx[2]);
+      }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   per automaton: tensor (7) with the 2D plane-strain sigma_zz, counts, energy
+------------------------------------------------------------------------- */
+
+void PairMCA::finish_atoms(bool update_state, bool first_links)
+{
+  if (force->newton_pair) {
+    comm_stage = REV_STRESS;
+    comm->reverse_comm(this, 9);
+  }
+  double **s = fix_store->astore;
+  int *type = atom->type;
+  const int twod = (domain->dimension == 2);
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *si = &s[i][S_SIGMA];
+    if (twod) {
+      // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
+      if (update_state) si[2] += lam[type[i]] * dtheta[i];
+      stress[i][2] = si[2];
+      stress[i][4] = stress[i][5] = 0.0;
+    }
+    for (int k = 0; k < 6; k++) si[k] = stress[i][k];
+    s[i][S_NLINK] = counts[i][0];
+    s[i][S_NCONTACT] = counts[i][1];
+    s[i][S_AREA] = counts[i][2];
+    if (first_links) s[i][S_AREA0] = counts[i][2];
+    if (eflag_either) {
+      // volumetric (mean-stress) energy of the automaton, Omega (K - 2G/3) theta^2 / 2
+      const double e = 0.5 * cell_volume(i) * lam[type[i]] * theta[i] * theta[i];
+      if (eflag_global) eng_vdwl += e;
+      if (eflag_atom) eatom[i] += e;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = dtheta[list_[k]];
+    buf[m++] = theta[list_[k]];
+  }
+  return m;
+}
+
+void PairMCA::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    dtheta[i] = buf[m++];
+    theta[i] = buf[m++];
+  }
+}
+
+int PairMCA::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    if (comm_stage == REV_DE) {
+      for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
+    } else if (comm_stage == REV_STRESS) {
+      for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
+      for (int k = 0; k < 3; k++) buf[m++] = counts[i][k];
+    } else {
+      buf[m++] = counts[i][0];
+    }
+  }
+  return m;
+}
+
+void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int i = list_[k];
+    if (comm_stage == REV_DE) {
+      for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
+    } else if (comm_stage == REV_STRESS) {
+      for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
+      for (int c = 0; c < 3; c++) counts[i][c] += buf[m++];
+    } else {
+      counts[i][0] += buf[m++];
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   restart: settings, the materials (as material-file text, exact to 17 digits),
+   the type map. Per-pair history and per-automaton state are in the fixes.
+------------------------------------------------------------------------- */
+
+static std::string material_text(const std::vector<Material> &mat, const std::vector<Interface> &ifc,
+                                 const std::vector<int> &has_ifc)
+{
+  std::string t;
+  for (const auto &m : mat) {
+    t += fmt::format("material {}\nK {:.17g}\nG {:.17g}\ndensity {:.17g}\n", m.name, m.K, m.G,
+                     m.density);
+    if (m.yield > 0.0) t += fmt::format("yield {:.17g}\nhardening {:.17g}\n", m.yield, m.hardening);
+    if (!m.curve.empty()) {
+      t += "curve";
+      for (double c : m.curve) t += fmt::format(" {:.17g}", c);
+      t += "\n";
+    }
+    if (m.sigma_t > 0.0)
+      t += fmt::format("sigma_t {:.17g}\nsigma_c {:.17g}\neps_max {:.17g}\n", m.sigma_t, m.sigma_c,
+                       m.eps_max);
+    t += fmt::format("rigid {}\nend\n", m.rigid ? "yes" : "no");
+  }
+  const size_t nm = mat.size();
+  for (size_t a = 0; a < nm; a++)
+    for (size_t b = a; b < nm; b++) {
+      if (!has_ifc[a * nm + b]) continue;
+      const Interface &f = ifc[a * nm + b];
+      t += fmt::format("interface {} {}\nmu {:.17g}\neta {:.17g}\nlink_initial {}\n", mat[a].name,
+                       mat[b].name, f.mu, f.eta, f.link_initial ? "yes" : "no");
+      if (f.bonding)
+        t += fmt::format("sigma_link_min {:.17g}\nsigma_link_max {:.17g}\nW_min {:.17g}\n"
+                         "W_max {:.17g}\n",
+                         f.sigma_link_min, f.sigma_link_max, f.W_min, f.W_max);
+      t += "end\n";
+    }
+  return t;
+}
+
+void PairMCA::write_restart(FILE *fp)
+{
+  int ip[3] = {static_cast<int>(packing), links_made, atom->ntypes};
+  double dp[3] = {mass_scale, link_tol, cutoff_factor};
+  fwrite(ip, sizeof(int), 3, fp);
+  fwrite(dp, sizeof(double), 3, fp);
+  const std::string text = material_text(mat, ifc, has_ifc);
+  int n = static_cast<int>(text.size());
+  fwrite(&n, sizeof(int), 1, fp);
+  fwrite(text.data(), 1, n, fp);
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const std::string &name = mat[type2mat[t]].name;
+    n = static_cast<int>(name.size());
+    fwrite(&n, sizeof(int), 1, fp);
+    fwrite(name.data(), 1, n, fp);
+  }
+}
+
+void PairMCA::read_restart(FILE *fp)
+{
+  allocate();
+  const int me = comm->me;
+  int ip[3] = {0, 0, 0};
+  double dp[3] = {0.0, 0.0, 0.0};
+  if (me == 0) {
+    utils::sfread(FLERR, ip, sizeof(int), 3, fp, nullptr, error);
+    utils::sfread(FLERR, dp, sizeof(double), 3, fp, nullptr, error);
+  }
+  MPI_Bcast(ip, 3, MPI_INT, 0, world);
+  MPI_Bcast(dp, 3, MPI_DOUBLE, 0, world);
+  if (ip[2] != atom->ntypes) error->all(FLERR, "Pair style mca: restart has {} types", ip[2]);
+  packing = static_cast<Packing>(ip[0]);
+  if (packing != Packing::AUTO) set_cell(packing);
+  links_made = ip[1];
+  mass_scale = dp[0];
+  link_tol = dp[1];
+  cutoff_factor = dp[2];
+
+  auto read_string = [&]() {
+    int n = 0;
+    std::string s;
+    if (me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&n, 1, MPI_INT, 0, world);
+    s.resize(n);
+    if (me == 0 && n > 0) utils::sfread(FLERR, s.data(), 1, n, fp, nullptr, error);
+    MPI_Bcast(s.data(), n, MPI_CHAR, 0, world);
+    return s;
+  };
+  MaterialFile file(lmp, "pair mca restart");
+  file.parse(read_string(), "(restart)");
+  mat = file.materials;
+  const int nm = static_cast<int>(mat.size());
+  ifc.assign(nm * nm, Interface());
+  has_ifc.assign(nm * nm, 0);
+  for (int a = 0; a < nm; a++)
+    for (int b = 0; b < nm; b++)
+      if (const Interface *f = file.find_interface(mat[a].name, mat[b].name)) {
+        ifc[a * nm + b] = *f;
+        has_ifc[a * nm + b] = 1;
+      }
+  for (int t = 1; t <= atom->ntypes; t++) type2mat[t] = file.find_material(read_string());
+  set_type_parameters();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairMCA::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "shear") == 0) return (void *) shear;      // G per type (Pa)
+  if (strcmp(str, "bulk") == 0) return (void *) bulk;        // K per type (Pa)
+  if (strcmp(str, "lambda") == 0) return (void *) lam;       // K - 2G/3 per type (Pa)
+  dim = 0;
+  if (strcmp(str, "mass_scale") == 0) return (void *) &mass_scale;
+  if (strcmp(str, "dt_stable") == 0) return (void *) &dt_stable_estimate;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairMCA::memory_usage()
+{
+  return Pair::memory_usage() + static_cast<double>(nmax) * (6 + 6 + 3 + 2) * sizeof(double);
+}

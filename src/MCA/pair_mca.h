@@ -1,0 +1,125 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS: pair_style mca, the many-body hypoelastic
+   interaction of movable cellular automata (spec sections 2-4).
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(mca,PairMCA);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_MCA_H
+#define LMP_PAIR_MCA_H
+
+#include "mca_cell.h"
+#include "mca_material.h"
+#include "pair.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairMCA : public Pair {
+ public:
+  // per-pair history record (one per half-list pair, canonical orientation: a = lower tag)
+  enum History {
+    H_MARK = 0,    // +1 as written; -1 after FixNeighHistory's negating transfer
+    H_SIGMA,       // normal specific force (Pa), tension > 0
+    H_TAUL,        // 3: tangential traction of the linked part on a (Pa)
+    H_TAUC = H_TAUL + 3,    // 3: tangential traction of the contact part on a (Pa)
+    H_KLINK = H_TAUC + 3,   // link fraction k_link in [0,1]
+    H_EPSA,                 // accumulated strain share of a: q_a = d_a/2 (1 + eps_a)
+    H_EPSB,                 // accumulated strain share of b
+    H_S0,                   // reference (face) area S0 (m^2)
+    H_EPSEQ,                // pair's accumulated equivalent strain (debonding kinetics)
+    NHISTORY
+  };
+  // per-automaton store (fix STORE/ATOM, migrates and restarts)
+  enum Store {
+    S_SIGMA = 0,          // 6: average stress tensor xx yy zz xy xz yz (Pa); 2D: zz is state
+    S_EPSEQ = 6,          // accumulated equivalent strain
+    S_EPL,                // equivalent plastic strain (fix mca/plasticity)
+    S_WPL,                // plastic work per volume (J/m^3)
+    S_DW,                 // plastic work increment of this step (J/m^3)
+    S_AREA0,              // initial linked area (m^2)
+    S_NLINK,              // linked pairs
+    S_NCONTACT,           // contact (unlinked) pairs
+    S_AREA,               // linked area now (m^2)
+    S_DTHETA,             // volumetric strain increment of this step
+    S_THETA,              // accumulated volumetric strain (mean-stress energy)
+    NSTORE
+  };
+
+  PairMCA(class LAMMPS *);
+  ~PairMCA() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+  // access for the MCA fixes and computes
+  double **store() const;
+  double cell_volume(int i) const;
+  int material_of_type(int t) const { return type2mat[t]; }
+  const MCA_NS::Material &material(int t) const { return mat[type2mat[t]]; }
+  double dt_stable() const { return dt_stable_estimate; }
+
+ protected:
+  // settings
+  MCA_NS::Packing packing;    // resolved packing (AUTO until detected)
+  double mass_scale, link_tol, cutoff_factor;
+  int links_made;    // 1 once the initial links of the first run exist
+
+  // materials: the file's blocks, the type -> material map, per-type flat parameters
+  std::vector<MCA_NS::Material> mat;
+  std::vector<MCA_NS::Interface> ifc;    // per material pair, index mat_i * nmat + mat_j
+  std::vector<int> has_ifc;
+  std::string matfile;
+  int *type2mat;
+  double *twoG, *lam, *bulk, *shear;    // per type
+  int *rigid;
+  double **mu, **eta;    // per type pair
+  int **ifcflag, **linkinit;
+  double *maxrad;    // per type, largest radius
+  MCA_NS::Cell cell;
+  double dt_stable_estimate, dt_reported;
+
+  class FixNeighHistory *fix_history;
+  class FixDummy *fix_dummy;
+  class FixStoreAtom *fix_store;
+
+  // per-atom scratch (owned + ghost), grown with atom->nmax
+  int nmax;
+  double **de;         // strain-increment tensor (6) of this step
+  double **stress;     // average stress tensor (6) accumulated from the pairs
+  double **counts;     // linked pairs, contact pairs, linked area
+  double *dtheta;      // volumetric strain increment (forward-communicated)
+  double *theta;       // accumulated volumetric strain (forward-communicated)
+  int comm_stage;
+
+  void allocate();
+  void grow_scratch();
+  void set_cell(MCA_NS::Packing p);
+  void detect_packing();
+  void set_masses();
+  void set_type_parameters();
+  void kinematic_pass(bool update_state);
+  void force_pass(bool update_state);
+  void finish_atoms(bool update_state, bool first_links);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,64 @@
+# MCA tests: GoogleTest (Debian's) + ctest. Tests drive LAMMPS through its C++ API and the
+# library interface, serially and under mpirun -np 2 / -np 4.
+find_package(GTest REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+
+set(MCA_TEST_DEFS MCA_REPO_DIR="${PROJECT_SOURCE_DIR}" MCA_BINARY_DIR="${CMAKE_BINARY_DIR}")
+function(mca_test_executable name)
+  add_executable(${name} main.cpp ${ARGN})
+  target_include_directories(${name} PRIVATE ${LAMMPS_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/lammps/styles
+    ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${MCA_TEST_DEFS} LAMMPS_SMALLBIG)
+  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_link_libraries(${name} PRIVATE lammps GTest::gtest MPI::MPI_CXX yaml-cpp)
+endfunction()
+
+mca_test_executable(test_mca test_elastic.cpp test_contact.cpp test_conservation.cpp
+  test_errors.cpp test_material.cpp)
+mca_test_executable(test_parallel test_parallel.cpp)
+mca_test_executable(test_force_styles test_force_styles.cpp)
+
+find_program(MPIEXEC_EXE NAMES mpiexec mpirun REQUIRED)
+set(MPI_RUN ${MPIEXEC_EXE} --oversubscribe --allow-run-as-root)
+set(MCA_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+  OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1
+  OMP_NUM_THREADS=1 LAMMPS_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials)
+
+add_test(NAME mca_unit COMMAND test_mca)
+add_test(NAME mca_parallel_np1 COMMAND test_parallel)
+add_test(NAME mca_parallel_np2 COMMAND ${MPI_RUN} -np 2 $<TARGET_FILE:test_parallel>)
+add_test(NAME mca_parallel_np4 COMMAND ${MPI_RUN} -np 4 $<TARGET_FILE:test_parallel>)
+file(GLOB MCA_YAML ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)
+foreach(_y ${MCA_YAML})
+  get_filename_component(_n ${_y} NAME_WE)
+  add_test(NAME force_style_${_n} COMMAND test_force_styles ${_y})
+  add_test(NAME force_style_${_n}_np2 COMMAND ${MPI_RUN} -np 2 $<TARGET_FILE:test_force_styles> ${_y})
+endforeach()
+
+# the Python module runs a deck
+find_package(Python3 COMPONENTS Interpreter)
+add_test(NAME mca_python COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py)
+set_tests_properties(mca_python PROPERTIES ENVIRONMENT
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MCA_REPO_DIR=${PROJECT_SOURCE_DIR}")
+
+# the plugin in a plain LAMMPS (no MCA compiled in): plugin load and LAMMPS_PLUGIN_PATH
+if(MCA_PLAIN_LAMMPS AND MCA_BUILD_PLUGIN)
+  add_test(NAME mca_plugin COMMAND ${CMAKE_COMMAND} -DLMP=${MCA_PLAIN_LMP} -DREF_LMP=$<TARGET_FILE:lmp>
+    -DPLUGIN=$<TARGET_FILE:mcaplugin> -DREPO=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plugin
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_test.cmake)
+endif()
+
+# the examples run as shipped and check themselves
+add_test(NAME example_elastic COMMAND ${CMAKE_COMMAND} -DLMP=$<TARGET_FILE:lmp>
+  -DDIR=${PROJECT_SOURCE_DIR}/examples/elastic -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example_elastic
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
+
+get_property(_tests DIRECTORY PROPERTY TESTS)
+foreach(_t ${_tests})
+  get_test_property(${_t} ENVIRONMENT _env)
+  if(NOT _env)
+    set(_env "")
+  endif()
+  set_tests_properties(${_t} PROPERTIES ENVIRONMENT "${MCA_TEST_ENV};${_env}" TIMEOUT 1500)
+endforeach()

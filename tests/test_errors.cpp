@@ -1,0 +1,159 @@
+// Bad input for pair_style mca and compute mca/atom: each is a clear LAMMPS error naming the
+// offending item (issue 3, "Bad input").
+#include "mca_test.h"
+
+#include <cstdio>
+#include <fstream>
+
+using namespace mca_test;
+
+namespace {
+
+const double D = 1.0e-3;
+std::string elastic() { return repo_dir() + "/tests/data/elastic.mca"; }
+
+// the message of the first failing command of a deck, "" if none failed
+std::string deck_error(const std::string &deck)
+{
+  Sim sim(MPI_COMM_SELF);
+  return sim.error_of(deck);
+}
+
+std::string write_file(const std::string &name, const std::string &text)
+{
+  const std::string path = std::string(MCA_BINARY_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+const std::string good_block = hex_block_2d(6, 6, D);
+const std::string run_deck = "fix 1 all nve/sphere\nfix 2 all enforce2d\ntimestep 1.0e-8\nrun 0";
+
+}    // namespace
+
+#define EXPECT_ERROR(deck, ...)                                                      \
+  do {                                                                               \
+    const std::string msg_ = deck_error(deck);                                       \
+    ASSERT_FALSE(msg_.empty()) << "expected an error";                               \
+    for (const std::string &want_ : {__VA_ARGS__})                                   \
+      EXPECT_NE(msg_.find(want_), std::string::npos) << "message: " << msg_;         \
+  } while (0)
+
+TEST(BadInput, good_deck_runs)
+{
+  EXPECT_EQ(deck_error(good_block + "pair_style mca\npair_coeff * * " + elastic() +
+                       " NU33 NU33\n" + run_deck),
+            "");
+}
+
+TEST(BadInput, wrong_atom_style)
+{
+  EXPECT_ERROR("units si\ndimension 2\nboundary s s p\natom_style atomic\nlattice hex 0.001\n"
+               "region box block 0 4 0 4 -0.5 0.5\ncreate_box 2 box\ncreate_atoms 1 box\n"
+               "mass * 1.0\npair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\nrun 0",
+               "Pair style mca requires atom_style sphere");
+}
+
+TEST(BadInput, missing_comm_modify_vel)
+{
+  std::string deck = good_block;
+  deck.replace(deck.find("comm_modify vel yes"), 19, "comm_modify vel no");
+  EXPECT_ERROR(deck + "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n" + run_deck,
+               "comm_modify vel yes");
+}
+
+TEST(BadInput, units_not_si)
+{
+  std::string deck = good_block;
+  deck.replace(deck.find("units si"), 8, "units metal");
+  // the material file's UNITS tag is checked first, the pair's own check at init
+  EXPECT_ERROR(deck + "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n" + run_deck,
+               "requires si units");
+}
+
+TEST(BadInput, type_without_material)
+{
+  EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + elastic() + " NU33\n",
+               "Pair coeff mca", "2 material names");
+}
+
+TEST(BadInput, unknown_material)
+{
+  EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + elastic() + " NU33 STEEL\n",
+               "type 2", "STEEL");
+}
+
+TEST(BadInput, material_value_out_of_range)
+{
+  const std::string f = write_file("bad_nu.mca", "# DATE: 2026-12-13 UNITS: si\n"
+                                                 "material X\n E 7e10\n nu 0.6\n density 2700\nend\n");
+  EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + f + " X X\n", "material X",
+               "nu = 0.6", "0 < nu < 0.5");
+}
+
+TEST(BadInput, material_file_wrong_units)
+{
+  const std::string f = write_file("bad_units.mca", "# DATE: 2026-12-13 UNITS: metal\n"
+                                                    "material X\n E 7e10\n nu 0.3\n density 2700\nend\n");
+  EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + f + " X X\n", "units");
+}
+
+TEST(BadInput, zero_radius)
+{
+  EXPECT_ERROR(good_block + "set atom 3 diameter 0.0\npair_style mca\npair_coeff * * " + elastic() +
+                   " NU33 NU33\n" + run_deck,
+               "atom 3", "radius 0", "> 0");
+}
+
+TEST(BadInput, overlapping_packing)
+{
+  // diameter twice the lattice spacing: 18 neighbours within link_tol
+  EXPECT_ERROR(good_block + "set type 1 diameter 0.002\npair_style mca\npair_coeff * * " +
+                   elastic() + " NU33 NU33\n" + run_deck,
+               "cannot detect the packing", "18");
+  EXPECT_ERROR(good_block + "set type 1 diameter 0.002\npair_style mca packing hex\npair_coeff * * " +
+                   elastic() + " NU33 NU33\n" + run_deck,
+               "automata overlap", "18");
+}
+
+TEST(BadInput, packing_dimension_mismatch)
+{
+  EXPECT_ERROR(good_block + "pair_style mca packing fcc\n", "packing fcc is 3D");
+}
+
+TEST(BadInput, pair_style_keywords)
+{
+  EXPECT_ERROR(good_block + "pair_style mca shape cube\n", "unknown keyword shape");
+  EXPECT_ERROR(good_block + "pair_style mca mass_scale -2\n", "mass_scale", "> 0");
+  EXPECT_ERROR(good_block + "pair_style mca link_tol 0.9\n", "link_tol", "0 <= T < 0.5");
+  EXPECT_ERROR(good_block + "pair_style mca cutoff 1.01\n", "cutoff", "1 + link_tol");
+}
+
+TEST(BadInput, timestep_beyond_stable_estimate)
+{
+  // d / c_p = 1e-3 / 6195 = 1.6e-7 s for NU33
+  EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + elastic() +
+                   " NU33 NU33\nfix 1 all nve/sphere\nfix 2 all enforce2d\ntimestep 1.0e-6\nrun 0",
+               "timestep", "exceeds the stable estimate");
+}
+
+TEST(BadInput, missing_interface_when_materials_touch)
+{
+  const std::string f = write_file("no_ifc.mca", "# DATE: 2026-12-13 UNITS: si\n"
+                                                 "material A\n E 7e10\n nu 0.3\n density 2700\nend\n"
+                                                 "material B\n E 7e10\n nu 0.3\n density 2700\nend\n");
+  // two halves of different materials pressed together: the first contact needs A B
+  EXPECT_ERROR(good_block + "region rup block INF INF 0.0025 INF INF INF units box\n"
+                   "set region rup type 2\npair_style mca packing hex\npair_coeff * * " + f +
+                   " A B\nvariable vy atom -(y-0.0025)/abs(y-0.0025)\n"
+                   "velocity all set 0.0 v_vy NULL units box\n" + run_deck + "\nrun 100",
+               "no interface block", "A B");
+}
+
+TEST(BadInput, compute_without_pair)
+{
+  EXPECT_ERROR(good_block + "pair_style zero 0.001\npair_coeff * *\ncompute c all mca/atom seq\n" +
+                   run_deck,
+               "requires pair_style mca");
+  EXPECT_ERROR(good_block + "compute c all mca/atom stress\n", "unknown name stress");
+}

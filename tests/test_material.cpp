@@ -1,0 +1,92 @@
+// The material-file parser (spec section 8): values, derived moduli, and every error.
+#include "mca_test.h"
+
+#include "mca_material.h"
+
+using namespace mca_test;
+using LAMMPS_NS::MCA_NS::MaterialFile;
+
+namespace {
+
+const std::string D16T = "material D16T\n E 72.0e9\n nu 0.33\n density 2780\n yield 3.3e8\n"
+                         " hardening 8.7e8\n sigma_t 4.6e8\n sigma_c 9.2e8\n eps_max 0.15\nend\n";
+
+std::string parse_error(const std::string &text)
+{
+  Sim sim(MPI_COMM_SELF);
+  MaterialFile file(sim.lmp, "pair mca");
+  try {
+    file.parse(text, "test.mca");
+  } catch (LAMMPS_NS::LAMMPSException &e) {
+    return e.what();
+  }
+  return "";
+}
+
+}    // namespace
+
+TEST(MaterialFile, shipped_duralumin_file)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd("units si");
+  MaterialFile file(sim.lmp, "pair mca");
+  file.read(potential("duralumin.mca"));
+  const int m = file.find_material("D16T");
+  ASSERT_GE(m, 0);
+  const auto &d = file.materials[m];
+  EXPECT_DOUBLE_EQ(d.G, 72.0e9 / (2 * 1.33));
+  EXPECT_DOUBLE_EQ(d.K, 72.0e9 / (3 * (1 - 0.66)));
+  EXPECT_TRUE(file.materials[file.find_material("Tool")].rigid);
+  ASSERT_NE(file.find_interface("Tool", "D16T"), nullptr);
+  EXPECT_GT(file.find_interface("D16T", "Tool")->mu, 0.0);
+}
+
+TEST(MaterialFile, K_and_G_give_E_and_nu)
+{
+  Sim sim(MPI_COMM_SELF);
+  MaterialFile file(sim.lmp, "pair mca");
+  file.parse("material S\n K 175e9\n G 81e9\n density 7800\nend\n", "t");
+  const auto &s = file.materials[0];
+  EXPECT_NEAR(s.E, 9 * 175e9 * 81e9 / (3 * 175e9 + 81e9), 1.0);
+  EXPECT_NEAR(s.nu, (3 * 175e9 - 2 * 81e9) / (2 * (3 * 175e9 + 81e9)), 1e-15);
+}
+
+TEST(MaterialFile, errors_name_block_key_and_range)
+{
+  struct Case {
+    std::string text, want;
+  };
+  const Case cases[] = {
+      {"material A\n E -1\n nu 0.3\n density 1\nend\n", "E = -1 out of range"},
+      {"material A\n E 1e9\n nu 0.5\n density 1\nend\n", "0 < nu < 0.5"},
+      {"material A\n E 1e9\n nu 0.3\nend\n", "density = 0 missing or out of range"},
+      {"material A\n E 1e9\n density 1\nend\n", "'E' and 'nu' or as 'K' and 'G'"},
+      {"material A\n E 1e9\n nu 0.3\n K 1e9\n G 1e9\n density 1\nend\n", "'E' and 'nu' or"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n colour red\nend\n", "unknown key 'colour'"},
+      {"material A\n E 1e9\n nu\n density 1\nend\n", "key 'nu' expects one value, got none"},
+      {"material A\n E 1e9\n nu abc\n density 1\nend\n", "expects a number, got 'abc'"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n", "not closed with 'end'"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\nend\nmaterial A\n E 1e9\n nu 0.3\n density 1\nend\n",
+       "duplicate material 'A'"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n hardening -1\nend\n", "hardening = -1"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0 1e8 0.1 0.9e8\nend\n",
+       "curve stress must not decrease"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0 1e8 0 2e8\nend\n", "curve eps_pl must increase"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0 -1e8 0.1 2e8\nend\n", "valid: sigma > 0"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n sigma_t 1e8\nend\n", "sigma_t, sigma_c, eps_max"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n rigid maybe\nend\n", "expects yes or no"},
+      {"", "no material block"},
+      {"interface A B\n mu 0.3\nend\n", "unknown material 'A'"},
+      {D16T + "interface D16T D16T\n mu -0.1\nend\n", "mu = -0.1 out of range"},
+      {D16T + "interface D16T D16T\n sigma_link_min 2e8\n sigma_link_max 1e8\n W_min 1\n W_max 1\nend\n",
+       "sigma_link_max = 100000000 must be >= sigma_link_min"},
+      {D16T + "interface D16T D16T\n sigma_link_min 1e8\n sigma_link_max 2e8\n W_min 1\n W_max 2\nend\n",
+       "W_max = 2 must be <= W_min = 1"},
+      {D16T + "interface D16T D16T\n friction 0.3\nend\n", "unknown key 'friction'"},
+      {D16T + "banana\n", "unknown keyword 'banana' outside a block"},
+  };
+  for (const auto &c : cases) {
+    const std::string msg = parse_error(c.text);
+    EXPECT_NE(msg.find(c.want), std::string::npos) << "input:\n" << c.text << "message: " << msg;
+  }
+}

@@ -1,0 +1,169 @@
+// V9 parallel and newton invariance, V10 restart (spec section 9). Run under mpirun -np 4 (or
+// 2): the same deck on 1, 2 and 4 ranks (sub-communicators of MPI_COMM_WORLD), newton on and
+// off; positions and per-automaton state agree to round-off, link counts exactly.
+#include "mca_test.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace mca_test;
+
+namespace {
+
+const double D = 1.0e-3;
+
+std::string deck(int dim, bool newton)
+{
+  std::string s = "newton " + std::string(newton ? "on" : "off") + "\n";
+  if (dim == 2) {
+    s += hex_block_2d(30, 20, D, "p s p");
+    s += "variable ymid equal 0.5*(bound(all,ymin)+bound(all,ymax))\n"
+         "region rup block INF INF ${ymid} INF INF INF units box\n";
+  } else {
+    s += fcc_block_3d(8, 4, 4, D, "p s s");
+    s += "variable ymid equal 0.5*(bound(all,ymin)+bound(all,ymax))\n"
+         "region rup block INF INF ${ymid} INF INF INF units box\n";
+  }
+  s += "set region rup type 2\n"
+       "neighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
+       "pair_style mca\npair_coeff * * " + repo_dir() + "/tests/data/elastic.mca NU33 NU33\n"
+       "fix 1 all nve/sphere\ntimestep 1.0e-8\n"
+       "variable vx atom 1000.0+0.4*sin(id*0.7)\n"
+       "variable vy atom -0.5*(y-${ymid})/abs(y-${ymid}+1e-9)+0.3*cos(id*1.3)\n"
+       "variable vz atom " + std::string(dim == 2 ? "0.0" : "0.3*sin(id*2.1)") + "\n"
+       "velocity all set v_vx v_vy " + std::string(dim == 2 ? "NULL" : "v_vz") + " units box\n"
+       "compute s all mca/atom sxx syy szz sxy nlink ncontact\n"
+       "thermo_modify lost error\n";
+  if (dim == 2) s += "fix 2 all enforce2d\n";
+  return s;
+}
+
+struct State {
+  std::vector<double> x, v, s;
+};
+
+State snapshot(Sim &sim)
+{
+  return {sim.gather("x", 3), sim.gather("v", 3), sim.gather("c_s", 6)};
+}
+
+// run fn on a communicator of the first n world ranks; returns true on ranks that took part
+template <typename F> bool on_ranks(int n, F fn)
+{
+  MPI_Comm comm;
+  const int me = world_rank();
+  MPI_Comm_split(MPI_COMM_WORLD, me < n ? 0 : MPI_UNDEFINED, me, &comm);
+  if (comm != MPI_COMM_NULL) {
+    fn(comm);
+    MPI_Comm_free(&comm);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return me < n;
+}
+
+struct Diff {
+  double x = 0, v = 0, s = 0;
+  long counts = 0;
+};
+
+Diff compare(const State &a, const State &b)
+{
+  Diff d;
+  double smax = 0;
+  for (size_t k = 0; k < a.s.size(); k++)
+    if (k % 6 < 4) smax = std::max(smax, std::fabs(a.s[k]));
+  for (size_t k = 0; k < a.x.size(); k++) {
+    d.x = std::max(d.x, std::fabs(a.x[k] - b.x[k]));
+    d.v = std::max(d.v, std::fabs(a.v[k] - b.v[k]));
+  }
+  for (size_t k = 0; k < a.s.size(); k++) {
+    if (k % 6 < 4) d.s = std::max(d.s, std::fabs(a.s[k] - b.s[k]) / smax);
+    else d.counts += (a.s[k] != b.s[k]);
+  }
+  return d;
+}
+
+void expect_same(const State &ref, const State &got, const std::string &what)
+{
+  ASSERT_EQ(ref.x.size(), got.x.size()) << what;
+  const Diff d = compare(ref, got);
+  std::printf("[ %s ] max |dx| %.2e m, |dv| %.2e m/s, |ds|/max|s| %.2e, count mismatches %ld\n",
+              what.c_str(), d.x, d.v, d.s, d.counts);
+  // round-off: positions ~1e-2 m carry ~1e-18 m ulps; velocities ~1e3 m/s ~1e-13 m/s ulps
+  EXPECT_LT(d.x, 1.0e-14) << what;
+  EXPECT_LT(d.v, 1.0e-9) << what;
+  EXPECT_LT(d.s, 1.0e-8) << what;
+  EXPECT_EQ(d.counts, 0) << what;
+}
+
+const int NSTEPS = 300;
+
+}    // namespace
+
+class Parallel : public ::testing::TestWithParam<int> {};
+
+TEST_P(Parallel, V9_rank_count_and_newton_invariance)
+{
+  const int dim = GetParam();
+  // snapshots while the two halves are in contact (step 100) and after the rebound (300)
+  State ref[2];
+  on_ranks(1, [&](MPI_Comm comm) {
+    Sim sim(comm);
+    sim.cmd(deck(dim, true) + "run 100");
+    ref[0] = snapshot(sim);
+    sim.cmd("run " + std::to_string(NSTEPS - 100));
+    ref[1] = snapshot(sim);
+    // the deck exercises contacts and links
+    double nc = 0, nl = 0;
+    for (size_t k = 0; k < ref[0].s.size(); k += 6) {
+      nl += ref[0].s[k + 4];
+      nc += ref[0].s[k + 5];
+    }
+    EXPECT_GT(nc, 10.0);
+    EXPECT_GT(nl, 100.0);
+  });
+  for (int n : {1, 2, 4}) {
+    if (n > world_size()) continue;
+    for (bool newton : {true, false}) {
+      if (n == 1 && newton) continue;
+      State got[2];
+      on_ranks(n, [&](MPI_Comm comm) {
+        Sim sim(comm);
+        sim.cmd(deck(dim, newton) + "run 100");
+        got[0] = snapshot(sim);
+        sim.cmd("run " + std::to_string(NSTEPS - 100));
+        got[1] = snapshot(sim);
+      });
+      if (world_rank() == 0)
+        for (int k = 0; k < 2; k++)
+          expect_same(ref[k], got[k], std::to_string(dim) + "D np " + std::to_string(n) + " newton " +
+                                          (newton ? "on" : "off") + (k ? " step 300" : " step 100"));
+    }
+  }
+}
+
+TEST_P(Parallel, V10_restart_equals_continuous_run)
+{
+  const int dim = GetParam();
+  const int n = world_size();
+  const std::string file = std::string(MCA_BINARY_DIR) + "/v10_" + std::to_string(dim) + "d_np" +
+      std::to_string(n) + ".restart";
+  State cont, restarted;
+  on_ranks(n, [&](MPI_Comm comm) {
+    Sim sim(comm);
+    sim.cmd(deck(dim, true) + "run " + std::to_string(NSTEPS / 2) + "\nwrite_restart " + file +
+            "\nrun " + std::to_string(NSTEPS / 2));
+    cont = snapshot(sim);
+  });
+  on_ranks(n, [&](MPI_Comm comm) {
+    Sim sim(comm);
+    sim.cmd("read_restart " + file + "\nneighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
+            "fix 1 all nve/sphere\ncompute s all mca/atom sxx syy szz sxy nlink ncontact\n" +
+            std::string(dim == 2 ? "fix 2 all enforce2d\n" : "") + "run " + std::to_string(NSTEPS / 2));
+    restarted = snapshot(sim);
+  });
+  if (world_rank() == 0)
+    expect_same(cont, restarted, std::to_string(dim) + "D restart np " + std::to_string(n));
+}
+
+INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3));
