@@ -19,7 +19,8 @@ compute s all mca/atom nlink
 compute n all reduce sum c_s
 fix 1 all nve/sphere
 fix 2 all enforce2d
-velocity all set 0.0 -0.1 0.0 units box
+variable vy atom -100.0*(y-0.004)
+velocity all set 0.0 v_vy 0.0 units box
 timestep 1.0e-8
 thermo_style custom step pe c_n
 run 20

@@ -38,8 +38,8 @@ enum Column {
   MATERIAL,
   NCOLUMNS
 };
-const char *const names[NCOLUMNS] = {"sxx",   "syy",   "szz", "sxy", "sxz",   "syz",
-                                     "seq",   "smean", "eps_eq", "epl", "wpl", "dw",
+const char *const names[NCOLUMNS] = {"sxx",   "syy",      "szz",    "sxy",     "sxz", "syz",
+                                     "seq",   "smean",    "eps_eq", "epl",     "wpl", "dw",
                                      "nlink", "ncontact", "damage", "material"};
 }    // namespace
 
@@ -138,8 +138,10 @@ void ComputeMCAAtom::compute_peratom()
     const bool in = mask[i] & groupbit;
     for (int c = 0; c < ncol; c++) {
       const double val = in ? value(i, columns[c]) : 0.0;
-      if (size_peratom_cols == 0) vector[i] = val;
-      else array[i][c] = val;
+      if (size_peratom_cols == 0)
+        vector[i] = val;
+      else
+        array[i][c] = val;
     }
   }
 }

@@ -34,8 +34,8 @@ namespace MCA_NS {
   // v_t = (v_b - v_a)_t - (q_a w_a + q_b w_b) x n   (eq. 6, contact-point velocity)
   // pa, pb: unscaled contact arms d/2 (1 + eps) of a and b
   inline void pair_kinematics(const double *dx, double r, const double *va, const double *vb,
-                              const double *wa, const double *wb, double pa, double pb,
-                              double dt, PairKinematics &k)
+                              const double *wa, const double *wb, double pa, double pb, double dt,
+                              PairKinematics &k)
   {
     const double rinv = 1.0 / r;
     k.r = r;
@@ -71,7 +71,10 @@ namespace MCA_NS {
   }
 
   // eq. (5): automaton's share of the pair strain, de_a = (d sigma - B_a) / a_a
-  inline double strain_share(double dsigma, double B, double a) { return (dsigma - B) / a; }
+  inline double strain_share(double dsigma, double B, double a)
+  {
+    return (dsigma - B) / a;
+  }
 
   // eq. (6): d tau = 2 a_a a_b dl / (a_b d_a + a_a d_b)
   inline double tangential_stiffness(double aa, double ab, double da, double db)
@@ -127,7 +130,10 @@ namespace MCA_NS {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   }
 
-  inline double tensor_mean(const double *s) { return (s[0] + s[1] + s[2]) / 3.0; }
+  inline double tensor_mean(const double *s)
+  {
+    return (s[0] + s[1] + s[2]) / 3.0;
+  }
 
   // von Mises equivalent stress sqrt(3/2 D:D)
   inline double von_mises(const double *s)
@@ -143,9 +149,9 @@ namespace MCA_NS {
   {
     const double m = tensor_mean(e);
     const double dxx = e[0] - m, dyy = e[1] - m, dzz = e[2] - m;
-    return std::sqrt(2.0 / 3.0 *
-                     (dxx * dxx + dyy * dyy + dzz * dzz +
-                      2.0 * (e[3] * e[3] + e[4] * e[4] + e[5] * e[5])));
+    return std::sqrt(
+        2.0 / 3.0 *
+        (dxx * dxx + dyy * dyy + dzz * dzz + 2.0 * (e[3] * e[3] + e[4] * e[4] + e[5] * e[5])));
   }
 
 }    // namespace MCA_NS

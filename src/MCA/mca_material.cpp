@@ -50,8 +50,7 @@ double number(const std::string &word, const std::string &where, const std::stri
   return v;
 }
 
-bool yesno(const std::string &word, const std::string &where, const std::string &key,
-           Error *error)
+bool yesno(const std::string &word, const std::string &where, const std::string &key, Error *error)
 {
   if (word == "yes") return true;
   if (word == "no") return false;
@@ -207,8 +206,8 @@ void MaterialFile::parse(const std::string &text, const std::string &filename)
   for (const auto &f : interfaces)
     for (const auto &name : {f.name1, f.name2})
       if (find_material(name) < 0)
-        error->all(FLERR, "{}: interface {} {} names unknown material '{}'", head, f.name1,
-                   f.name2, name);
+        error->all(FLERR, "{}: interface {} {} names unknown material '{}'", head, f.name1, f.name2,
+                   name);
   if (materials.empty()) error->all(FLERR, "{}: no material block", head);
 }
 
@@ -223,8 +222,8 @@ void MaterialFile::check_material(Material &m, const std::string &where)
     error->all(FLERR, "{}: K = {}, G = {} out of range (valid: K > 0, G > 0 Pa, 0 < nu < 0.5)",
                where, m.K, m.G);
   if (!(m.density > 0.0))
-    error->all(FLERR, "{}: density = {} missing or out of range (valid: density > 0 kg/m^3)",
-               where, m.density);
+    error->all(FLERR, "{}: density = {} missing or out of range (valid: density > 0 kg/m^3)", where,
+               m.density);
   if (m.yield < 0.0)
     error->all(FLERR, "{}: yield = {} out of range (valid: yield > 0 Pa, or omit for elastic)",
                where, m.yield);
@@ -268,8 +267,8 @@ void MaterialFile::check_interface(const Interface &f, const std::string &where)
     error->all(FLERR, "{}: sigma_link_max = {} must be >= sigma_link_min = {}", where,
                f.sigma_link_max, f.sigma_link_min);
   if (!(f.W_min > 0.0) || !(f.W_max > 0.0))
-    error->all(FLERR, "{}: W_min = {}, W_max = {} out of range (valid: > 0 J/m^3)", where,
-               f.W_min, f.W_max);
+    error->all(FLERR, "{}: W_min = {}, W_max = {} out of range (valid: > 0 J/m^3)", where, f.W_min,
+               f.W_max);
   if (f.W_max > f.W_min)
     error->all(FLERR, "{}: W_max = {} must be <= W_min = {} (more pressure, less work)", where,
                f.W_max, f.W_min);

@@ -17,16 +17,16 @@ namespace MCA_NS {
   // One material block. All values in SI units (Pa, kg/m^3, J/m^3).
   struct Material {
     std::string name;
-    double E = 0.0, nu = 0.0;    // Young's modulus (Pa), Poisson's ratio
-    double K = 0.0, G = 0.0;     // bulk and shear modulus (Pa), derived or given
-    double density = 0.0;        // kg/m^3
-    double yield = 0.0;          // Pa, initial yield stress; 0 = elastic only
-    double hardening = 0.0;      // Pa, d sigma / d eps_pl of the bilinear curve
-    std::vector<double> curve;   // (eps_pl, sigma) pairs of a tabulated curve
-    double sigma_t = 0.0;        // Pa, tensile strength of a link; 0 = unbreakable
-    double sigma_c = 0.0;        // Pa, compressive strength of a link
-    double eps_max = 0.0;        // strain for full kinetic debonding
-    bool rigid = false;          // non-destructive (the tool)
+    double E = 0.0, nu = 0.0;     // Young's modulus (Pa), Poisson's ratio
+    double K = 0.0, G = 0.0;      // bulk and shear modulus (Pa), derived or given
+    double density = 0.0;         // kg/m^3
+    double yield = 0.0;           // Pa, initial yield stress; 0 = elastic only
+    double hardening = 0.0;       // Pa, d sigma / d eps_pl of the bilinear curve
+    std::vector<double> curve;    // (eps_pl, sigma) pairs of a tabulated curve
+    double sigma_t = 0.0;         // Pa, tensile strength of a link; 0 = unbreakable
+    double sigma_c = 0.0;         // Pa, compressive strength of a link
+    double eps_max = 0.0;         // strain for full kinetic debonding
+    bool rigid = false;           // non-destructive (the tool)
 
     double lambda() const { return K - 2.0 * G / 3.0; }
     double p_modulus() const { return K + 4.0 * G / 3.0; }
@@ -54,7 +54,7 @@ namespace MCA_NS {
     // parse text that was already read (used by read() and by the parser tests)
     void parse(const std::string &text, const std::string &filename);
 
-    int find_material(const std::string &name) const;     // -1 if absent
+    int find_material(const std::string &name) const;    // -1 if absent
     const Interface *find_interface(const std::string &a, const std::string &b) const;
 
     std::vector<Material> materials;

@@ -77,7 +77,8 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   fix_history = nullptr;
   fix_store = nullptr;
   // reserve the history fix's place in the fix list now (as pair granular does)
-  fix_dummy = dynamic_cast<FixDummy *>(modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY"));
+  fix_dummy =
+      dynamic_cast<FixDummy *>(modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY"));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -156,13 +157,19 @@ void PairMCA::settings(int narg, char **arg)
     if (iarg + 1 >= narg) error->all(FLERR, "Pair style mca: keyword {} needs a value", key);
     const std::string val = arg[iarg + 1];
     if (key == "packing") {
-      if (val == "auto") packing = Packing::AUTO;
-      else if (val == "hex") packing = Packing::HEX;
-      else if (val == "square") packing = Packing::SQUARE;
-      else if (val == "fcc") packing = Packing::FCC;
-      else if (val == "sc") packing = Packing::SC;
+      if (val == "auto")
+        packing = Packing::AUTO;
+      else if (val == "hex")
+        packing = Packing::HEX;
+      else if (val == "square")
+        packing = Packing::SQUARE;
+      else if (val == "fcc")
+        packing = Packing::FCC;
+      else if (val == "sc")
+        packing = Packing::SC;
       else
-        error->all(FLERR, "Pair style mca: packing {} unknown (valid: auto hex square fcc sc)", val);
+        error->all(FLERR, "Pair style mca: packing {} unknown (valid: auto hex square fcc sc)",
+                   val);
       if (packing != Packing::AUTO && packing_dimension(packing) != domain->dimension)
         error->all(FLERR, "Pair style mca: packing {} is {}D, but the simulation is {}D", val,
                    packing_dimension(packing), domain->dimension);
@@ -199,7 +206,8 @@ void PairMCA::coeff(int narg, char **arg)
   if (!allocated) allocate();
   const int ntypes = atom->ntypes;
   if (narg != 3 + ntypes)
-    error->all(FLERR, "Pair coeff mca: expected * * file and {} material names (one per type), got {}",
+    error->all(FLERR,
+               "Pair coeff mca: expected * * file and {} material names (one per type), got {}",
                ntypes, narg - 3);
   if (strcmp(arg[0], "*") != 0 || strcmp(arg[1], "*") != 0)
     error->all(FLERR, "Pair coeff mca: the type arguments must be * *");
@@ -263,7 +271,8 @@ void PairMCA::init_style()
   if (!atom->radius_flag || !atom->rmass_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Pair style mca requires atom_style sphere (radius, rmass, omega, torque)");
   if (comm->ghost_velocity == 0)
-    error->all(FLERR, "Pair style mca requires ghost atoms to store velocity: use comm_modify vel yes");
+    error->all(FLERR,
+               "Pair style mca requires ghost atoms to store velocity: use comm_modify vel yes");
   if (packing != Packing::AUTO && packing_dimension(packing) != domain->dimension)
     error->all(FLERR, "Pair style mca: packing {} is {}D, but the simulation is {}D",
                packing_name(packing), packing_dimension(packing), domain->dimension);
@@ -321,11 +330,14 @@ void PairMCA::init_style()
   if (dt_stable_estimate < BIG_SIZE) {
     const double dt = update->dt;
     if (comm->me == 0 && dt != dt_reported)
-      utils::logmesg(lmp, "pair mca: stable time step estimate min(d)/c_p = {:.6g} s, dt = {:.6g} s "
-                          "({:.3g} of it)\n", dt_stable_estimate, dt, dt / dt_stable_estimate);
+      utils::logmesg(lmp,
+                     "pair mca: stable time step estimate min(d)/c_p = {:.6g} s, dt = {:.6g} s "
+                     "({:.3g} of it)\n",
+                     dt_stable_estimate, dt, dt / dt_stable_estimate);
     if (dt > dt_stable_estimate)
-      error->all(FLERR, "Pair style mca: timestep {} s exceeds the stable estimate min(d)/c_p = {} s",
-                 dt, dt_stable_estimate);
+      error->all(FLERR,
+                 "Pair style mca: timestep {} s exceeds the stable estimate min(d)/c_p = {} s", dt,
+                 dt_stable_estimate);
     if (dt > SAFE_DT_FRACTION * dt_stable_estimate && comm->me == 0 && dt != dt_reported)
       error->warning(FLERR, "Pair style mca: timestep {} s is above {} of the stable estimate {} s",
                      dt, SAFE_DT_FRACTION, dt_stable_estimate);
@@ -410,10 +422,14 @@ void PairMCA::detect_packing()
   const int dim = domain->dimension;
   if (packing == Packing::AUTO) {
     Packing p = Packing::AUTO;
-    if (dim == 2 && call == 6) p = Packing::HEX;
-    else if (dim == 2 && call == 4) p = Packing::SQUARE;
-    else if (dim == 3 && call == 12) p = Packing::FCC;
-    else if (dim == 3 && call == 6) p = Packing::SC;
+    if (dim == 2 && call == 6)
+      p = Packing::HEX;
+    else if (dim == 2 && call == 4)
+      p = Packing::SQUARE;
+    else if (dim == 3 && call == 12)
+      p = Packing::FCC;
+    else if (dim == 3 && call == 6)
+      p = Packing::SC;
     if (p == Packing::AUTO)
       error->all(FLERR,
                  "Pair style mca: cannot detect the packing: the most linked automaton has {} "
@@ -548,7 +564,6 @@ void PairMCA::kinematic_pass(bool update_state)
         for (int k = 0; k < NHISTORY; k++) h[k] = 0.0;
         h[H_MARK] = 1.0;
         h[H_KLINK] = linkable ? 1.0 : 0.0;
-        h[H_S0] = cell.face_area(r0);
         // stress-free start in the current geometry: q_a + q_b = r
         h[H_EPSA] = h[H_EPSB] = std::sqrt(rsq) / r0 - 1.0;
         touch[jj] = 1;
@@ -570,7 +585,7 @@ void PairMCA::kinematic_pass(bool update_state)
       const double e[3] = {(kin.dr * kin.n[0] + kin.dl[0]) * r0inv,
                            (kin.dr * kin.n[1] + kin.dl[1]) * r0inv,
                            (kin.dr * kin.n[2] + kin.dl[2]) * r0inv};
-      const double S0 = h[H_S0];
+      const double S0 = cell.face_area(r0);
       add_face_tensor(de[a], S0 * qa / cell_volume(a), kin.n, e);
       add_face_tensor(de[b], S0 * qb / cell_volume(b), kin.n, e);
     }
@@ -668,7 +683,7 @@ void PairMCA::force_pass(bool update_state)
 
       const double rinv = 1.0 / r;
       const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
-      const double S0 = h[H_S0];
+      const double S0 = cell.face_area(radius[a] + radius[b]);
       const double sigma = h[H_SIGMA];
       // linked part on S0 k_link, contact part on S0 (1 - k_link)
       const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
@@ -716,7 +731,8 @@ void PairMCA::force_pass(bool update_state)
         const double sB = (wa * lam[ta] * theta[a] + wb * lam[tb] * theta[b]) / (wa + wb);
         const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
         const double ss = sigma - sB;
-        const double e = S0 * (wn * ss * ss + klink * dot3(taul, taul) + (1.0 - klink) * dot3(tauc, tauc)) /
+        const double e = S0 *
+            (wn * ss * ss + klink * dot3(taul, taul) + (1.0 - klink) * dot3(tauc, tauc)) /
             (2.0 * tangential_stiffness(aa, ab, da, db));
         const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
         const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;
@@ -829,8 +845,8 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
    the type map. Per-pair history and per-automaton state are in the fixes.
 ------------------------------------------------------------------------- */
 
-static std::string material_text(const std::vector<Material> &mat, const std::vector<Interface> &ifc,
-                                 const std::vector<int> &has_ifc)
+static std::string material_text(const std::vector<Material> &mat,
+                                 const std::vector<Interface> &ifc, const std::vector<int> &has_ifc)
 {
   std::string t;
   for (const auto &m : mat) {
@@ -932,9 +948,9 @@ void PairMCA::read_restart(FILE *fp)
 void *PairMCA::extract(const char *str, int &dim)
 {
   dim = 1;
-  if (strcmp(str, "shear") == 0) return (void *) shear;      // G per type (Pa)
-  if (strcmp(str, "bulk") == 0) return (void *) bulk;        // K per type (Pa)
-  if (strcmp(str, "lambda") == 0) return (void *) lam;       // K - 2G/3 per type (Pa)
+  if (strcmp(str, "shear") == 0) return (void *) shear;    // G per type (Pa)
+  if (strcmp(str, "bulk") == 0) return (void *) bulk;      // K per type (Pa)
+  if (strcmp(str, "lambda") == 0) return (void *) lam;     // K - 2G/3 per type (Pa)
   dim = 0;
   if (strcmp(str, "mass_scale") == 0) return (void *) &mass_scale;
   if (strcmp(str, "dt_stable") == 0) return (void *) &dt_stable_estimate;

@@ -25,30 +25,28 @@ class PairMCA : public Pair {
  public:
   // per-pair history record (one per half-list pair, canonical orientation: a = lower tag)
   enum History {
-    H_MARK = 0,    // +1 as written; -1 after FixNeighHistory's negating transfer
-    H_SIGMA,       // normal specific force (Pa), tension > 0
-    H_TAUL,        // 3: tangential traction of the linked part on a (Pa)
-    H_TAUC = H_TAUL + 3,    // 3: tangential traction of the contact part on a (Pa)
-    H_KLINK = H_TAUC + 3,   // link fraction k_link in [0,1]
-    H_EPSA,                 // accumulated strain share of a: q_a = d_a/2 (1 + eps_a)
-    H_EPSB,                 // accumulated strain share of b
-    H_S0,                   // reference (face) area S0 (m^2)
-    H_EPSEQ,                // pair's accumulated equivalent strain (debonding kinetics)
+    H_MARK = 0,              // +1 as written; -1 after FixNeighHistory's negating transfer
+    H_SIGMA,                 // normal specific force (Pa), tension > 0
+    H_TAUL,                  // 3: tangential traction of the linked part on a (Pa)
+    H_TAUC = H_TAUL + 3,     // 3: tangential traction of the contact part on a (Pa)
+    H_KLINK = H_TAUC + 3,    // link fraction k_link in [0,1]
+    H_EPSA,                  // accumulated strain share of a: q_a = d_a/2 (1 + eps_a)
+    H_EPSB,                  // accumulated strain share of b
     NHISTORY
   };
   // per-automaton store (fix STORE/ATOM, migrates and restarts)
   enum Store {
-    S_SIGMA = 0,          // 6: average stress tensor xx yy zz xy xz yz (Pa); 2D: zz is state
-    S_EPSEQ = 6,          // accumulated equivalent strain
-    S_EPL,                // equivalent plastic strain (fix mca/plasticity)
-    S_WPL,                // plastic work per volume (J/m^3)
-    S_DW,                 // plastic work increment of this step (J/m^3)
-    S_AREA0,              // initial linked area (m^2)
-    S_NLINK,              // linked pairs
-    S_NCONTACT,           // contact (unlinked) pairs
-    S_AREA,               // linked area now (m^2)
-    S_DTHETA,             // volumetric strain increment of this step
-    S_THETA,              // accumulated volumetric strain (mean-stress energy)
+    S_SIGMA = 0,    // 6: average stress tensor xx yy zz xy xz yz (Pa); 2D: zz is state
+    S_EPSEQ = 6,    // accumulated equivalent strain
+    S_EPL,          // equivalent plastic strain (fix mca/plasticity)
+    S_WPL,          // plastic work per volume (J/m^3)
+    S_DW,           // plastic work increment of this step (J/m^3)
+    S_AREA0,        // initial linked area (m^2)
+    S_NLINK,        // linked pairs
+    S_NCONTACT,     // contact (unlinked) pairs
+    S_AREA,         // linked area now (m^2)
+    S_DTHETA,       // volumetric strain increment of this step
+    S_THETA,        // accumulated volumetric strain (mean-stress energy)
     NSTORE
   };
 
@@ -101,11 +99,11 @@ class PairMCA : public Pair {
 
   // per-atom scratch (owned + ghost), grown with atom->nmax
   int nmax;
-  double **de;         // strain-increment tensor (6) of this step
-  double **stress;     // average stress tensor (6) accumulated from the pairs
-  double **counts;     // linked pairs, contact pairs, linked area
-  double *dtheta;      // volumetric strain increment (forward-communicated)
-  double *theta;       // accumulated volumetric strain (forward-communicated)
+  double **de;        // strain-increment tensor (6) of this step
+  double **stress;    // average stress tensor (6) accumulated from the pairs
+  double **counts;    // linked pairs, contact pairs, linked area
+  double *dtheta;     // volumetric strain increment (forward-communicated)
+  double *theta;      // accumulated volumetric strain (forward-communicated)
   int comm_stage;
 
   void allocate();
