@@ -7,6 +7,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=${1:-$here/../build/lmp}
 nsteps=${MCA_BENCH_STEPS:-1000}
+repeat=${MCA_BENCH_REPEAT:-3}    # best of R runs (shared machines are noisy)
 export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -14,10 +15,16 @@ cd "$here"
 declare -A rate
 for np in 1 2; do
   for style in mca hooke granular; do
-    log="$work/log.$style.$np"
-    mpirun --oversubscribe --allow-run-as-root -np $np "$lmp" -in in.block2d -var style $style \
-      -var nsteps "$nsteps" -log "$log" -screen none
-    # last "Loop time of T on P procs for N steps with A atoms"
+    best=
+    for r in $(seq "$repeat"); do
+      log="$work/log.$style.$np.$r"
+      mpirun --oversubscribe --allow-run-as-root -np $np "$lmp" -in in.block2d -var style $style \
+        -var nsteps "$nsteps" -log "$log" -screen none
+      # last "Loop time of T on P procs for N steps with A atoms"
+      tr=$(grep "^Loop time" "$log" | tail -n1 | awk '{print $4}')
+      if [ -z "$best" ] || awk -v a="$tr" -v b="$best" 'BEGIN{exit !(a < b)}'; then best=$tr; bestlog=$log; fi
+    done
+    log=$bestlog
     read -r t p n a < <(grep "^Loop time" "$log" | tail -n1 | awk '{print $4, $6, $9, $12}')
     rss=$(grep -m1 "Per MPI rank memory" "$log" | awk '{print $(NF-5)}' || echo "?")
     rate[$style.$np]=$(awk -v t="$t" -v p="$p" -v n="$n" -v a="$a" 'BEGIN{printf "%.4g", a*n/t/p}')

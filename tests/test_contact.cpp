@@ -113,14 +113,14 @@ TEST(Tangential, kernel_rigid_motion_gives_no_increment)
   for (int d = 0; d < 3; d++) dx[d] = rmid[d] + 0.5 * dt * dv[d];
   const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
   PairKinematics k;
-  pair_kinematics(dx, r, va, vb, w, w, 0.4e-3, 0.6e-3, dt, k);
+  pair_kinematics<3>(dx, r, va, vb, w, w, 0.4e-3, 0.6e-3, dt, k);
   const double scale = std::sqrt(dv[0] * dv[0] + dv[1] * dv[1] + dv[2] * dv[2]) * dt;
   EXPECT_LT(std::fabs(k.dr), 1e-14 * scale);
   for (int d = 0; d < 3; d++) EXPECT_LT(std::fabs(k.dl[d]), 1e-14 * scale) << d;
   // the same relative velocity without the spin is a pure shear: dl = |dv| dt
   const double w0[3] = {0.0, 0.0, 0.0};
-  pair_kinematics(dx, r, va, vb, w0, w0, 0.4e-3, 0.6e-3, dt, k);
-  EXPECT_NEAR(std::sqrt(dot3(k.dl, k.dl)), scale, 1e-6 * scale);
+  pair_kinematics<3>(dx, r, va, vb, w0, w0, 0.4e-3, 0.6e-3, dt, k);
+  EXPECT_NEAR(std::sqrt(dot<3>(k.dl, k.dl)), scale, 1e-6 * scale);
 }
 
 // A block set spinning as a rigid body: its interior automata stay unloaded in shear (the

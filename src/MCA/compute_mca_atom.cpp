@@ -75,6 +75,8 @@ void ComputeMCAAtom::init()
 {
   pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0));
   if (!pair) error->all(FLERR, "Compute mca/atom requires pair_style mca");
+  for (int c : columns)
+    if (c == EPS_EQ) pair->request_strain();
 }
 
 /* ---------------------------------------------------------------------- */

@@ -26,35 +26,75 @@ namespace MCA_NS {
     double vt[3];    // tangential relative velocity of the contact points
   };
 
+  // The kernels are templated on the dimension D: in 2D (D = 2) z components are zero and
+  // spins point along z, so the z arithmetic is left out at compile time.
+  template <int D> inline double dot(const double *a, const double *b)
+  {
+    double s = a[0] * b[0] + a[1] * b[1];
+    if (D == 3) s += a[2] * b[2];
+    return s;
+  }
+
   // Increments of one step of velocity Verlet: positions are at t+dt, velocities at t+dt/2,
   // so (v_b - v_a) dt is the exact central difference of the relative displacement; it is
   // projected on the mid-step normal n_mid (x_b - x_a - dt/2 (v_b - v_a)), with the contact
   // arms scaled to the mid-step distance. Then a pair moving rigidly over the step
   // (w_a = w_b = w, v_b - v_a = w x r_mid) gets dr = 0 and dl = 0 exactly.
-  // v_t = (v_b - v_a)_t - (q_a w_a + q_b w_b) x n   (eq. 6, contact-point velocity)
+  // |x_mid| is taken to first order; n_mid and the arms use the same value, so the
+  // rigid-motion identities hold exactly (|n_mid| = 1 + O(dt^2)).
+  template <int D>
+  inline double mid_step_normal(const double *dx, double r, const double *dv, double dt, double *nm)
+  {
+    const double rm = r - 0.5 * dt * dot<D>(dv, dx) / r;
+    const double rminv = 1.0 / rm;
+    for (int d = 0; d < D; ++d) nm[d] = (dx[d] - 0.5 * dt * dv[d]) * rminv;
+    if (D == 2) nm[2] = 0.0;
+    return rm;
+  }
+
+  // eq. (5): elongation increment dr = (v_b - v_a).n_mid dt (the kinematic pass needs no more)
+  template <int D>
+  inline double elongation(const double *dx, double r, const double *va, const double *vb,
+                           double dt)
+  {
+    const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
+    double nm[3];
+    mid_step_normal<D>(dx, r, dv, dt, nm);
+    return dot<D>(dv, nm) * dt;
+  }
+
+  // eqs. (5)-(6): dr, and the tangential increment from the contact-point velocity
+  //   v_t = (v_b - v_a)_t - (q_a w_a + q_b w_b) x n
   // pa, pb: unscaled contact arms d/2 (1 + eps) of a and b
+  template <int D>
   inline void pair_kinematics(const double *dx, double r, const double *va, const double *vb,
                               const double *wa, const double *wb, double pa, double pb, double dt,
                               PairKinematics &k)
   {
     const double rinv = 1.0 / r;
     k.r = r;
-    for (int d = 0; d < 3; ++d) k.n[d] = dx[d] * rinv;
-    const double dv[3] = {vb[0] - va[0], vb[1] - va[1], vb[2] - va[2]};
-    const double xm[3] = {dx[0] - 0.5 * dt * dv[0], dx[1] - 0.5 * dt * dv[1],
-                          dx[2] - 0.5 * dt * dv[2]};
-    const double rm = std::sqrt(xm[0] * xm[0] + xm[1] * xm[1] + xm[2] * xm[2]);
-    const double nm[3] = {xm[0] / rm, xm[1] / rm, xm[2] / rm};
+    for (int d = 0; d < 3; ++d) k.n[d] = (D == 3 || d < 2) ? dx[d] * rinv : 0.0;
+    const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
+    double nm[3];
+    const double rm = mid_step_normal<D>(dx, r, dv, dt, nm);
     const double s = rm / (pa + pb);
     const double qa = pa * s, qb = pb * s;
-    const double vn = dv[0] * nm[0] + dv[1] * nm[1] + dv[2] * nm[2];
-    const double w[3] = {qa * wa[0] + qb * wb[0], qa * wa[1] + qb * wb[1], qa * wa[2] + qb * wb[2]};
-    const double wxn[3] = {w[1] * nm[2] - w[2] * nm[1], w[2] * nm[0] - w[0] * nm[2],
-                           w[0] * nm[1] - w[1] * nm[0]};
+    const double vn = dot<D>(dv, nm);
     double vt[3];
-    for (int d = 0; d < 3; ++d) vt[d] = dv[d] - vn * nm[d] - wxn[d];
+    if (D == 3) {
+      const double w[3] = {qa * wa[0] + qb * wb[0], qa * wa[1] + qb * wb[1],
+                           qa * wa[2] + qb * wb[2]};
+      vt[0] = dv[0] - vn * nm[0] - (w[1] * nm[2] - w[2] * nm[1]);
+      vt[1] = dv[1] - vn * nm[1] - (w[2] * nm[0] - w[0] * nm[2]);
+      vt[2] = dv[2] - vn * nm[2] - (w[0] * nm[1] - w[1] * nm[0]);
+    } else {
+      const double wz = qa * wa[2] + qb * wb[2];
+      vt[0] = dv[0] - vn * nm[0] + wz * nm[1];
+      vt[1] = dv[1] - vn * nm[1] - wz * nm[0];
+      vt[2] = 0.0;
+    }
     // the increment acts in the current contact plane
-    const double vtn = vt[0] * k.n[0] + vt[1] * k.n[1] + vt[2] * k.n[2];
+    const double vtn = dot<D>(vt, k.n);
     for (int d = 0; d < 3; ++d) {
       k.vt[d] = vt[d] - vtn * k.n[d];
       k.dl[d] = k.vt[d] * dt;
@@ -62,72 +102,77 @@ namespace MCA_NS {
     k.dr = vn * dt;
   }
 
-  // eq. (5): d sigma = (2 a_a a_b dr + a_b d_a B_a + a_a d_b B_b) / (a_b d_a + a_a d_b),
-  // with a = 2G and B = (K - 2G/3) d theta the mean-stress term of the current step.
-  inline double normal_increment(double aa, double ab, double da, double db, double dr, double Ba,
-                                 double Bb)
+  // Pair stiffness and weights of eqs. (5)-(6), a = 2G, d = diameter:
+  //   d sigma = (2 a_a a_b dr + a_b d_a B_a + a_a d_b B_b) / (a_b d_a + a_a d_b)
+  //           = kt dr + wa B_a + wb B_b,   d tau = kt dl,   kt = 2 a_a a_b / (a_b d_a + a_a d_b)
+  struct PairLaw {
+    double kt;        // stiffness per area per length (Pa/m)
+    double wa, wb;    // weights of the mean-stress terms, wa + wb = 1
+  };
+
+  inline PairLaw pair_law(double aa, double ab, double da, double db)
   {
-    return (2.0 * aa * ab * dr + ab * da * Ba + aa * db * Bb) / (ab * da + aa * db);
+    const double inv = 1.0 / (ab * da + aa * db);
+    return {2.0 * aa * ab * inv, ab * da * inv, aa * db * inv};
+  }
+
+  // eq. (5): d sigma with B = (K - 2G/3) d theta of the current step
+  inline double normal_increment(const PairLaw &law, double dr, double Ba, double Bb)
+  {
+    return law.kt * dr + law.wa * Ba + law.wb * Bb;
   }
 
   // eq. (5): automaton's share of the pair strain, de_a = (d sigma - B_a) / a_a
-  inline double strain_share(double dsigma, double B, double a)
+  inline double strain_share(double dsigma, double B, double inv_a)
   {
-    return (dsigma - B) / a;
+    return (dsigma - B) * inv_a;
   }
 
-  // eq. (6): d tau = 2 a_a a_b dl / (a_b d_a + a_a d_b)
-  inline double tangential_stiffness(double aa, double ab, double da, double db)
+  // eq. (6), 3D convention: keep tau in the current contact plane, keeping its magnitude,
+  // and turn it with the pair's mean spin about n (angle twist = w.n dt; zero in 2D). Per
+  // step the plane turns by a small angle a, so the magnitude is restored to O(a^4) by
+  // 1 + tn^2 / (2 |tau_t|^2) (no square root).
+  template <int D> inline void rotate_tangential(double *tau, const double *n, double twist)
   {
-    return 2.0 * aa * ab / (ab * da + aa * db);
-  }
-
-  // eq. (6), 3D convention: keep tau in the current contact plane (projection that keeps
-  // its magnitude) and turn it with the pair's mean spin about n (angle twist = w.n dt).
-  inline void rotate_tangential(double *tau, const double *n, double twist)
-  {
-    const double tn = tau[0] * n[0] + tau[1] * n[1] + tau[2] * n[2];
-    const double old2 = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2];
-    if (old2 == 0.0) return;
-    for (int d = 0; d < 3; ++d) tau[d] -= tn * n[d];
-    if (twist != 0.0) {
+    const double tn = dot<D>(tau, n);
+    for (int d = 0; d < D; ++d) tau[d] -= tn * n[d];
+    if (D == 3 && twist != 0.0) {
       const double nxt[3] = {n[1] * tau[2] - n[2] * tau[1], n[2] * tau[0] - n[0] * tau[2],
                              n[0] * tau[1] - n[1] * tau[0]};
-      for (int d = 0; d < 3; ++d) tau[d] += twist * nxt[d];
+      const double c = 1.0 / std::sqrt(1.0 + twist * twist);    // exact turn about n
+      for (int d = 0; d < 3; ++d) tau[d] = c * (tau[d] + twist * nxt[d]);
     }
-    const double new2 = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2];
-    if (new2 > 0.0) {
-      const double s = std::sqrt(old2 / new2);
-      for (int d = 0; d < 3; ++d) tau[d] *= s;
+    const double t2 = dot<D>(tau, tau);
+    if (t2 > 0.0) {
+      const double s = 1.0 + 0.5 * tn * tn / t2;
+      for (int d = 0; d < D; ++d) tau[d] *= s;
     }
   }
 
   // Contact: dry Coulomb friction |tau| <= mu |sigma| for sigma <= 0 (slip returns tau to the
   // cone). Returns true when the contact slips.
-  inline bool coulomb_limit(double *tau, double sigma, double mu)
+  template <int D> inline bool coulomb_limit(double *tau, double sigma, double mu)
   {
     const double limit = mu * (sigma < 0.0 ? -sigma : 0.0);
-    const double t2 = tau[0] * tau[0] + tau[1] * tau[1] + tau[2] * tau[2];
+    const double t2 = dot<D>(tau, tau);
     if (t2 <= limit * limit) return false;
     const double s = (t2 > 0.0) ? limit / std::sqrt(t2) : 0.0;
-    for (int d = 0; d < 3; ++d) tau[d] *= s;
+    for (int d = 0; d < D; ++d) tau[d] *= s;
     return true;
   }
 
   // eq. (7): s += w sym(n (x) f), w = q / Omega
+  template <int D>
   inline void add_face_tensor(double *s, double w, const double *n, const double *f)
   {
     s[0] += w * n[0] * f[0];
     s[1] += w * n[1] * f[1];
-    s[2] += w * n[2] * f[2];
     s[3] += 0.5 * w * (n[0] * f[1] + n[1] * f[0]);
-    s[4] += 0.5 * w * (n[0] * f[2] + n[2] * f[0]);
-    s[5] += 0.5 * w * (n[1] * f[2] + n[2] * f[1]);
-  }
-
-  inline double dot3(const double *a, const double *b)
-  {
-    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    if (D == 3) {
+      s[2] += w * n[2] * f[2];
+      s[4] += 0.5 * w * (n[0] * f[2] + n[2] * f[0]);
+      s[5] += 0.5 * w * (n[1] * f[2] + n[2] * f[1]);
+    }
   }
 
   inline double tensor_mean(const double *s)

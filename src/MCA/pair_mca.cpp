@@ -35,7 +35,7 @@ using namespace LAMMPS_NS;
 using namespace MCA_NS;
 
 namespace {
-enum { REV_DE, FWD_THETA, REV_STRESS, REV_COUNT };
+enum { REV_DTHETA, FWD_THETA, REV_STRESS, REV_COUNT };
 constexpr double SAFE_DT_FRACTION = 0.25;    // warn above this fraction of d/c_p
 constexpr double BIG_SIZE = 1.0e300;
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
@@ -53,26 +53,27 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   no_virial_fdotr_compute = 1;
   beyond_contact = 1;    // keep the history of stretched links across rebuilds
   comm_forward = 2;
-  comm_reverse = 9;
+  comm_reverse = 15;
 
   packing = Packing::AUTO;
   mass_scale = 1.0;
   link_tol = 0.05;
   cutoff_factor = 1.2;
   links_made = 0;
+  strain_wanted = 0;
   dt_stable_estimate = 0.0;
   dt_reported = 0.0;
 
   type2mat = nullptr;
-  twoG = lam = bulk = shear = maxrad = nullptr;
+  twoG = inv2G = lam = bulk = shear = maxrad = nullptr;
   rigid = nullptr;
   mu = eta = nullptr;
   ifcflag = linkinit = nullptr;
 
   nmax = 0;
   de = stress = counts = nullptr;
-  dtheta = theta = nullptr;
-  comm_stage = REV_DE;
+  dtheta = theta = invvol = nullptr;
+  comm_stage = REV_DTHETA;
 
   fix_history = nullptr;
   fix_store = nullptr;
@@ -100,6 +101,7 @@ PairMCA::~PairMCA()
     memory->destroy(linkinit);
     delete[] type2mat;
     delete[] twoG;
+    delete[] inv2G;
     delete[] lam;
     delete[] bulk;
     delete[] shear;
@@ -111,6 +113,7 @@ PairMCA::~PairMCA()
   memory->destroy(counts);
   memory->destroy(dtheta);
   memory->destroy(theta);
+  memory->destroy(invvol);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -133,6 +136,7 @@ void PairMCA::allocate()
     }
   type2mat = new int[n];
   twoG = new double[n];
+  inv2G = new double[n];
   lam = new double[n];
   bulk = new double[n];
   shear = new double[n];
@@ -140,7 +144,7 @@ void PairMCA::allocate()
   maxrad = new double[n];
   for (int i = 0; i < n; i++) {
     type2mat[i] = -1;
-    twoG[i] = lam[i] = bulk[i] = shear[i] = maxrad[i] = 0.0;
+    twoG[i] = inv2G[i] = lam[i] = bulk[i] = shear[i] = maxrad[i] = 0.0;
     rigid[i] = 0;
   }
 }
@@ -246,6 +250,7 @@ void PairMCA::set_type_parameters()
   for (int t = 1; t <= ntypes; t++) {
     const Material &m = mat[type2mat[t]];
     twoG[t] = 2.0 * m.G;
+    inv2G[t] = 1.0 / twoG[t];
     lam[t] = m.lambda();
     bulk[t] = m.K;
     shear[t] = m.G;
@@ -312,6 +317,7 @@ void PairMCA::init_style()
         modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", STORE_ID, (int) NSTORE)));
   }
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
+  strain_wanted = 0;    // set again by the computes and fixes that use eps_eq (their init)
 
   if (packing != Packing::AUTO) {
     set_cell(packing);
@@ -459,11 +465,13 @@ void PairMCA::grow_scratch()
   memory->destroy(counts);
   memory->destroy(dtheta);
   memory->destroy(theta);
+  memory->destroy(invvol);
   memory->create(de, nmax, 6, "pair:mca:de");
   memory->create(stress, nmax, 6, "pair:mca:stress");
   memory->create(counts, nmax, 3, "pair:mca:counts");
   memory->create(dtheta, nmax, "pair:mca:dtheta");
   memory->create(theta, nmax, "pair:mca:theta");
+  memory->create(invvol, nmax, "pair:mca:invvol");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -472,14 +480,28 @@ void PairMCA::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_scratch();
+  if (packing != Packing::AUTO) {
+    const int nall = atom->nlocal + atom->nghost;
+    for (int i = 0; i < nall; i++) invvol[i] = 1.0 / cell_volume(i);
+  }
   // history changes only in real steps, never in setup (every run and run 0)
   const bool update_state = (update->setupflag == 0);
 
-  if (!links_made) detect_packing();
+  if (!links_made) {
+    detect_packing();
+    const int nall = atom->nlocal + atom->nghost;
+    for (int i = 0; i < nall; i++) invvol[i] = 1.0 / cell_volume(i);
+  }
   const bool first_links = !links_made;
-  kinematic_pass(update_state);
-  links_made = 1;
-  force_pass(update_state);
+  if (domain->dimension == 2) {
+    kinematic_pass<2>(update_state);
+    links_made = 1;
+    force_pass<2>(update_state);
+  } else {
+    kinematic_pass<3>(update_state);
+    links_made = 1;
+    force_pass<3>(update_state);
+  }
   finish_atoms(update_state, first_links);
 }
 
@@ -514,9 +536,9 @@ static inline void contact_arms(const double *h, double ra, double rb, double r,
    de^i = (1/Omega_i) sum_j S0_ij q_ij n (x) [de_ij n + dgamma_ij]   (spec section 4)
 ------------------------------------------------------------------------- */
 
-void PairMCA::kinematic_pass(bool update_state)
+template <int D> void PairMCA::kinematic_pass(bool update_state)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **x = atom->x, **v = atom->v;
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   int *type = atom->type;
@@ -525,11 +547,10 @@ void PairMCA::kinematic_pass(bool update_state)
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
 
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 6; k++) de[i][k] = 0.0;
+  for (int i = 0; i < nall; i++) dtheta[i] = 0.0;
+  active.clear();    // keeps its capacity: no allocation in steady state
 
   const double tol2 = (1.0 + link_tol) * (1.0 + link_tol);
-  PairKinematics kin;
 
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -544,8 +565,8 @@ void PairMCA::kinematic_pass(bool update_state)
       double *h = &allhist[NHISTORY * jj];
       const bool flip = tag[i] > tag[j];
       const int a = flip ? j : i, b = flip ? i : j;
-      const double dx[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
-      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      const double dx[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], D == 3 ? x[b][2] - x[a][2] : 0.0};
+      const double rsq = dot<D>(dx, dx);
       const double r0 = radius[a] + radius[b];
 
       if (touch[jj]) {
@@ -574,34 +595,28 @@ void PairMCA::kinematic_pass(bool update_state)
                      tag[a], tag[b], mat[MIN(type2mat[itype], type2mat[jtype])].name,
                      mat[MAX(type2mat[itype], type2mat[jtype])].name);
       }
+      const double r = std::sqrt(rsq);
+      active.push_back({h, a, b, r, {dx[0], dx[1], dx[2]}});
       if (!update_state) continue;
 
-      const double r = std::sqrt(rsq);
+      // d theta = tr de: the tangential part of de (7) has no trace, so the elongation
+      // is all this pass needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0
       double qa, qb;
       contact_arms(h, radius[a], radius[b], r, qa, qb);
-      pair_kinematics(dx, r, v[a], v[b], omega[a], omega[b], radius[a] * (1.0 + h[H_EPSA]),
-                      radius[b] * (1.0 + h[H_EPSB]), dt, kin);
-      const double r0inv = 1.0 / r0;
-      const double e[3] = {(kin.dr * kin.n[0] + kin.dl[0]) * r0inv,
-                           (kin.dr * kin.n[1] + kin.dl[1]) * r0inv,
-                           (kin.dr * kin.n[2] + kin.dl[2]) * r0inv};
-      const double S0 = cell.face_area(r0);
-      add_face_tensor(de[a], S0 * qa / cell_volume(a), kin.n, e);
-      add_face_tensor(de[b], S0 * qb / cell_volume(b), kin.n, e);
+      const double w = cell.face_area(r0) * elongation<D>(dx, r, v[a], v[b], dt) / r0;
+      dtheta[a] += w * qa * invvol[a];
+      dtheta[b] += w * qb * invvol[b];
     }
   }
-  // in setup de is zero: nothing below changes the state
+  // in setup d theta is zero: nothing below changes the state
   if (force->newton_pair && update_state) {
-    comm_stage = REV_DE;
-    comm->reverse_comm(this, 6);
+    comm_stage = REV_DTHETA;
+    comm->reverse_comm(this, 1);
   }
   double **s = fix_store->astore;
-  const int twod = (domain->dimension == 2);
   for (int i = 0; i < atom->nlocal; i++) {
-    dtheta[i] = de[i][0] + de[i][1] + (twod ? 0.0 : de[i][2]);
     s[i][S_DTHETA] = dtheta[i];
     s[i][S_THETA] += dtheta[i];
-    s[i][S_EPSEQ] += equivalent_strain(de[i]);
     theta[i] = s[i][S_THETA];
   }
   comm_stage = FWD_THETA;
@@ -612,143 +627,153 @@ void PairMCA::kinematic_pass(bool update_state)
    pass 1: elastic increments (5)-(6), contact law, forces, torques, tensor (7)
 ------------------------------------------------------------------------- */
 
-void PairMCA::force_pass(bool update_state)
+template <int D> void PairMCA::force_pass(bool update_state)
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double **v = atom->v, **omega = atom->omega;
   double **f = atom->f, **torque = atom->torque;
   double *radius = atom->radius;
-  tagint *tag = atom->tag;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
   const double dt = update->dt;
-  int **firsttouch = fix_history->firstflag;
-  double **firsthist = fix_history->firstvalue;
 
   for (int i = 0; i < nall; i++) {
     for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
     counts[i][0] = counts[i][1] = counts[i][2] = 0.0;
   }
+  if (strain_wanted)
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k < 6; k++) de[i][k] = 0.0;
   PairKinematics kin;
 
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    int *jlist = list->firstneigh[i];
-    int *touch = firsttouch[i];
-    double *allhist = firsthist[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      if (!touch[jj]) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      double *h = &allhist[NHISTORY * jj];
-      const bool flip = tag[i] > tag[j];
-      const int a = flip ? j : i, b = flip ? i : j;
-      const int ta = type[a], tb = type[b];
-      const double dx[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], x[b][2] - x[a][2]};
-      const double r = std::sqrt(dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2]);
-      double qa, qb;
-      double *taul = &h[H_TAUL], *tauc = &h[H_TAUC];
-      const double klink = h[H_KLINK];
-      double vt[3] = {0.0, 0.0, 0.0};
+  // the pairs that pass 0 kept, with their geometry
+  for (const ActivePair &p : active) {
+    double *h = p.h;
+    const int a = p.a, b = p.b;
+    const int ta = type[a], tb = type[b];
+    const double *dx = p.dx;
+    const double r = p.r;
+    const double ra = radius[a], rb = radius[b], r0 = ra + rb;
+    const double S0 = cell.face_area(r0);
+    double *taul = &h[H_TAUL], *tauc = &h[H_TAUC];
+    const double klink = h[H_KLINK];
+    // the linked part's traction lives while k_link > 0, the contact part's while
+    // k_link < 1 (a contact part appears stress-free when a link starts to break)
+    const bool linked = klink > 0.0, contact = klink < 1.0;
 
-      if (update_state) {
-        pair_kinematics(dx, r, v[a], v[b], omega[a], omega[b], radius[a] * (1.0 + h[H_EPSA]),
-                        radius[b] * (1.0 + h[H_EPSB]), dt, kin);
-        // eq. (6): tau follows the contact plane and the pair's spin about n
-        const double twist = 0.5 * dt *
-            ((omega[a][0] + omega[b][0]) * kin.n[0] + (omega[a][1] + omega[b][1]) * kin.n[1] +
-             (omega[a][2] + omega[b][2]) * kin.n[2]);
-        rotate_tangential(taul, kin.n, twist);
-        rotate_tangential(tauc, kin.n, twist);
-
-        // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
-        const double aa = twoG[ta], ab = twoG[tb];
-        const double da = 2.0 * radius[a], db = 2.0 * radius[b];
-        const double Ba = lam[ta] * dtheta[a], Bb = lam[tb] * dtheta[b];
-        const double dsig = normal_increment(aa, ab, da, db, kin.dr, Ba, Bb);
-        h[H_EPSA] += strain_share(dsig, Ba, aa);
-        h[H_EPSB] += strain_share(dsig, Bb, ab);
-        h[H_SIGMA] += dsig;
-        // eq. (6)
-        const double kt = tangential_stiffness(aa, ab, da, db);
-        for (int d = 0; d < 3; d++) {
-          taul[d] += kt * kin.dl[d];
-          tauc[d] += kt * kin.dl[d];
-          vt[d] = kin.vt[d];
-        }
-        // contact: compression only, Coulomb friction on the unlinked part
-        if (klink == 0.0 && h[H_SIGMA] > 0.0) h[H_SIGMA] = 0.0;
-        if (klink < 1.0) coulomb_limit(tauc, MIN(h[H_SIGMA], 0.0), mu[ta][tb]);
+    if (update_state) {
+      pair_kinematics<D>(dx, r, v[a], v[b], omega[a], omega[b], ra * (1.0 + h[H_EPSA]),
+                         rb * (1.0 + h[H_EPSB]), dt, kin);
+      // eq. (6): tau follows the contact plane and (3D) the pair's spin about n
+      double twist = 0.0;
+      if (D == 3) {
+        const double ws[3] = {omega[a][0] + omega[b][0], omega[a][1] + omega[b][1],
+                              omega[a][2] + omega[b][2]};
+        twist = 0.5 * dt * dot<3>(ws, kin.n);
       }
+      if (linked) rotate_tangential<D>(taul, kin.n, twist);
+      if (contact) rotate_tangential<D>(tauc, kin.n, twist);
 
+      // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
+      const PairLaw law = pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
+      const double Ba = lam[ta] * dtheta[a], Bb = lam[tb] * dtheta[b];
+      const double dsig = normal_increment(law, kin.dr, Ba, Bb);
+      h[H_EPSA] += strain_share(dsig, Ba, inv2G[ta]);
+      h[H_EPSB] += strain_share(dsig, Bb, inv2G[tb]);
+      h[H_SIGMA] += dsig;
+      // eq. (6)
+      if (linked)
+        for (int d = 0; d < 3; d++) taul[d] += law.kt * kin.dl[d];
+      if (contact) {
+        for (int d = 0; d < 3; d++) tauc[d] += law.kt * kin.dl[d];
+        // contact: compression only, Coulomb friction
+        if (!linked && h[H_SIGMA] > 0.0) h[H_SIGMA] = 0.0;
+        coulomb_limit<D>(tauc, MIN(h[H_SIGMA], 0.0), mu[ta][tb]);
+      }
+    } else {
+      // setup: forces from the stored state, no increments
       const double rinv = 1.0 / r;
-      const double n[3] = {dx[0] * rinv, dx[1] * rinv, dx[2] * rinv};
-      const double S0 = cell.face_area(radius[a] + radius[b]);
-      const double sigma = h[H_SIGMA];
-      // linked part on S0 k_link, contact part on S0 (1 - k_link)
-      const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
-      const double visc = (klink < 1.0) ? eta[ta][tb] : 0.0;
-      double F[3];
-      for (int d = 0; d < 3; d++)
-        F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * vt[d]));
+      for (int d = 0; d < 3; d++) {
+        kin.n[d] = dx[d] * rinv;
+        kin.vt[d] = kin.dl[d] = 0.0;
+      }
+      kin.dr = 0.0;
+    }
+    const double *n = kin.n;
+    double qa, qb;
+    contact_arms(h, ra, rb, r, qa, qb);
+    const double wa = qa * invvol[a], wb = qb * invvol[b];
+    if (update_state && strain_wanted) {
+      // strain-increment tensor de^i = (1/Omega_i) sum_j S0 q n (x) (dr n + dl) / r0
+      const double r0inv = 1.0 / r0;
+      const double e[3] = {(kin.dr * n[0] + kin.dl[0]) * r0inv, (kin.dr * n[1] + kin.dl[1]) * r0inv,
+                           (kin.dr * n[2] + kin.dl[2]) * r0inv};
+      add_face_tensor<D>(de[a], S0 * wa, n, e);
+      add_face_tensor<D>(de[b], S0 * wb, n, e);
+    }
 
-      contact_arms(h, radius[a], radius[b], r, qa, qb);
-      const double nxF[3] = {n[1] * F[2] - n[2] * F[1], n[2] * F[0] - n[0] * F[2],
-                             n[0] * F[1] - n[1] * F[0]};
-      if (newton_pair || a < nlocal) {
-        f[a][0] += F[0];
-        f[a][1] += F[1];
-        f[a][2] += F[2];
-        torque[a][0] += qa * nxF[0];
-        torque[a][1] += qa * nxF[1];
+    const double sigma = h[H_SIGMA];
+    // linked part on S0 k_link, contact part on S0 (1 - k_link), plus viscous friction
+    double F[3] = {0.0, 0.0, 0.0};
+    if (!contact) {
+      for (int d = 0; d < D; d++) F[d] = S0 * (sigma * n[d] + taul[d]);
+    } else {
+      const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
+      const double visc = eta[ta][tb];
+      for (int d = 0; d < D; d++)
+        F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * kin.vt[d]));
+    }
+
+    // torques q n x F (2D: z only)
+    const double nxF[3] = {D == 3 ? n[1] * F[2] - n[2] * F[1] : 0.0,
+                           D == 3 ? n[2] * F[0] - n[0] * F[2] : 0.0, n[0] * F[1] - n[1] * F[0]};
+    if (newton_pair || a < nlocal) {
+      for (int d = 0; d < D; d++) f[a][d] += F[d];
+      if (D == 3)
+        for (int d = 0; d < 3; d++) torque[a][d] += qa * nxF[d];
+      else
         torque[a][2] += qa * nxF[2];
-      }
-      if (newton_pair || b < nlocal) {
-        f[b][0] -= F[0];
-        f[b][1] -= F[1];
-        f[b][2] -= F[2];
-        torque[b][0] += qb * nxF[0];
-        torque[b][1] += qb * nxF[1];
+    }
+    if (newton_pair || b < nlocal) {
+      for (int d = 0; d < D; d++) f[b][d] -= F[d];
+      if (D == 3)
+        for (int d = 0; d < 3; d++) torque[b][d] += qb * nxF[d];
+      else
         torque[b][2] += qb * nxF[2];
-      }
-      add_face_tensor(stress[a], qa / cell_volume(a), n, F);
-      add_face_tensor(stress[b], qb / cell_volume(b), n, F);
-      if (klink > 0.0) {
-        counts[a][0] += 1.0;
-        counts[b][0] += 1.0;
-        counts[a][2] += S0 * klink;
-        counts[b][2] += S0 * klink;
-      } else {
-        counts[a][1] += 1.0;
-        counts[b][1] += 1.0;
-      }
-      if (eflag_either) {
-        // stored elastic energy of the pair's springs: the stored sigma less its mean-stress
-        // part sigma_B (the volumetric energy is the automata's, see finish_atoms)
-        const double aa = twoG[ta], ab = twoG[tb];
-        const double da = 2.0 * radius[a], db = 2.0 * radius[b];
-        const double wa = ab * da, wb = aa * db;
-        const double sB = (wa * lam[ta] * theta[a] + wb * lam[tb] * theta[b]) / (wa + wb);
-        const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
-        const double ss = sigma - sB;
-        const double e = S0 *
-            (wn * ss * ss + klink * dot3(taul, taul) + (1.0 - klink) * dot3(tauc, tauc)) /
-            (2.0 * tangential_stiffness(aa, ab, da, db));
-        const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
-        const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;
-        if (eflag_global) eng_vdwl += ea + eb;
-        if (eflag_atom) {
-          eatom[a] += ea;
-          eatom[b] += eb;
-        }
-      }
-      if (evflag) {
-        // force on i and x_i - x_j
-        const double sgn = flip ? -1.0 : 1.0;
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, sgn * F[0], sgn * F[1], sgn * F[2],
-                     -sgn * dx[0], -sgn * dx[1], -sgn * dx[2]);
+    }
+    add_face_tensor<D>(stress[a], wa, n, F);
+    add_face_tensor<D>(stress[b], wb, n, F);
+    if (linked) {
+      counts[a][0] += 1.0;
+      counts[b][0] += 1.0;
+      counts[a][2] += S0 * klink;
+      counts[b][2] += S0 * klink;
+    } else {
+      counts[a][1] += 1.0;
+      counts[b][1] += 1.0;
+    }
+    if (eflag_either) {
+      // stored elastic energy of the pair's springs: the stored sigma less its mean-stress
+      // part sigma_B (the volumetric energy is the automata's, see finish_atoms)
+      const PairLaw law = pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
+      const double sB = law.wa * lam[ta] * theta[a] + law.wb * lam[tb] * theta[b];
+      const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
+      const double ss = sigma - sB;
+      const double e = S0 *
+          (wn * ss * ss + klink * dot<D>(taul, taul) + (1.0 - klink) * dot<D>(tauc, tauc)) /
+          (2.0 * law.kt);
+      const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
+      const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;
+      if (eflag_global) eng_vdwl += ea + eb;
+      if (eflag_atom) {
+        eatom[a] += ea;
+        eatom[b] += eb;
       }
     }
+    // virial: force on a, x_a - x_b
+    if (evflag)
+      ev_tally_xyz(a, b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -dx[0], -dx[1], -dx[2]);
   }
 }
 
@@ -760,7 +785,7 @@ void PairMCA::finish_atoms(bool update_state, bool first_links)
 {
   if (force->newton_pair) {
     comm_stage = REV_STRESS;
-    comm->reverse_comm(this, 9);
+    comm->reverse_comm(this, strain_wanted ? 15 : 9);
   }
   double **s = fix_store->astore;
   int *type = atom->type;
@@ -774,6 +799,7 @@ void PairMCA::finish_atoms(bool update_state, bool first_links)
       stress[i][4] = stress[i][5] = 0.0;
     }
     for (int k = 0; k < 6; k++) si[k] = stress[i][k];
+    if (strain_wanted) s[i][S_EPSEQ] += equivalent_strain(de[i]);    // de is zero in setup
     s[i][S_NLINK] = counts[i][0];
     s[i][S_NCONTACT] = counts[i][1];
     s[i][S_AREA] = counts[i][2];
@@ -812,11 +838,13 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    if (comm_stage == REV_DE) {
-      for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
+    if (comm_stage == REV_DTHETA) {
+      buf[m++] = dtheta[i];
     } else if (comm_stage == REV_STRESS) {
       for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
       for (int k = 0; k < 3; k++) buf[m++] = counts[i][k];
+      if (strain_wanted)
+        for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
     } else {
       buf[m++] = counts[i][0];
     }
@@ -829,11 +857,13 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int i = list_[k];
-    if (comm_stage == REV_DE) {
-      for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
+    if (comm_stage == REV_DTHETA) {
+      dtheta[i] += buf[m++];
     } else if (comm_stage == REV_STRESS) {
       for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
       for (int c = 0; c < 3; c++) counts[i][c] += buf[m++];
+      if (strain_wanted)
+        for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
     } else {
       counts[i][0] += buf[m++];
     }
@@ -961,5 +991,5 @@ void *PairMCA::extract(const char *str, int &dim)
 
 double PairMCA::memory_usage()
 {
-  return Pair::memory_usage() + static_cast<double>(nmax) * (6 + 6 + 3 + 2) * sizeof(double);
+  return Pair::memory_usage() + static_cast<double>(nmax) * (6 + 6 + 3 + 3) * sizeof(double);
 }

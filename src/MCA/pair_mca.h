@@ -72,12 +72,15 @@ class PairMCA : public Pair {
   int material_of_type(int t) const { return type2mat[t]; }
   const MCA_NS::Material &material(int t) const { return mat[type2mat[t]]; }
   double dt_stable() const { return dt_stable_estimate; }
+  // the strain-increment tensor (eps_eq) is accumulated only while something uses it
+  void request_strain() { strain_wanted = 1; }
 
  protected:
   // settings
   MCA_NS::Packing packing;    // resolved packing (AUTO until detected)
   double mass_scale, link_tol, cutoff_factor;
-  int links_made;    // 1 once the initial links of the first run exist
+  int links_made;       // 1 once the initial links of the first run exist
+  int strain_wanted;    // 1 while eps_eq is used (compute mca/atom eps_eq, fix mca/bond)
 
   // materials: the file's blocks, the type -> material map, per-type flat parameters
   std::vector<MCA_NS::Material> mat;
@@ -85,7 +88,7 @@ class PairMCA : public Pair {
   std::vector<int> has_ifc;
   std::string matfile;
   int *type2mat;
-  double *twoG, *lam, *bulk, *shear;    // per type
+  double *twoG, *inv2G, *lam, *bulk, *shear;    // per type
   int *rigid;
   double **mu, **eta;    // per type pair
   int **ifcflag, **linkinit;
@@ -104,7 +107,17 @@ class PairMCA : public Pair {
   double **counts;    // linked pairs, contact pairs, linked area
   double *dtheta;     // volumetric strain increment (forward-communicated)
   double *theta;      // accumulated volumetric strain (forward-communicated)
+  double *invvol;     // 1 / Omega of each automaton
   int comm_stage;
+
+  // pairs with a record, found by pass 0 and used by pass 1 (canonical orientation)
+  struct ActivePair {
+    double *h;       // history record
+    int a, b;        // a = lower tag
+    double r;        // distance
+    double dx[3];    // x_b - x_a
+  };
+  std::vector<ActivePair> active;
 
   void allocate();
   void grow_scratch();
@@ -112,8 +125,8 @@ class PairMCA : public Pair {
   void detect_packing();
   void set_masses();
   void set_type_parameters();
-  void kinematic_pass(bool update_state);
-  void force_pass(bool update_state);
+  template <int D> void kinematic_pass(bool update_state);
+  template <int D> void force_pass(bool update_state);
   void finish_atoms(bool update_state, bool first_links);
 };
 
