@@ -129,9 +129,9 @@ namespace MCA_NS {
   }
 
   // eq. (6), 3D convention: keep tau in the current contact plane, keeping its magnitude,
-  // and turn it with the pair's mean spin about n (angle twist = w.n dt; zero in 2D). Per
-  // step the plane turns by a small angle a, so the magnitude is restored to O(a^4) by
-  // 1 + tn^2 / (2 |tau_t|^2) (no square root).
+  // and turn it with the pair's mean spin about n (angle twist = w.n dt; zero in 2D).
+  // (The series 1 + tn^2/(2 |tau_t|^2) for the rescaling is not safe: when tau is tiny its
+  // direction is arbitrary and tn^2/|tau_t|^2 need not be small.)
   template <int D> inline void rotate_tangential(double *tau, const double *n, double twist)
   {
     const double tn = dot<D>(tau, n);
@@ -144,7 +144,7 @@ namespace MCA_NS {
     }
     const double t2 = dot<D>(tau, tau);
     if (t2 > 0.0) {
-      const double s = 1.0 + 0.5 * tn * tn / t2;
+      const double s = std::sqrt((t2 + tn * tn) / t2);
       for (int d = 0; d < D; ++d) tau[d] *= s;
     }
   }
