@@ -108,6 +108,11 @@ PairMCA::~PairMCA()
     delete[] rigid;
     delete[] maxrad;
   }
+  destroy_scratch();
+}
+
+void PairMCA::destroy_scratch()
+{
   memory->destroy(de);
   memory->destroy(stress);
   memory->destroy(counts);
@@ -460,12 +465,7 @@ void PairMCA::grow_scratch()
 {
   if (atom->nmax <= nmax) return;
   nmax = atom->nmax;
-  memory->destroy(de);
-  memory->destroy(stress);
-  memory->destroy(counts);
-  memory->destroy(dtheta);
-  memory->destroy(theta);
-  memory->destroy(invvol);
+  destroy_scratch();
   memory->create(de, nmax, 6, "pair:mca:de");
   memory->create(stress, nmax, 6, "pair:mca:stress");
   memory->create(counts, nmax, 3, "pair:mca:counts");

@@ -121,6 +121,7 @@ class PairMCA : public Pair {
 
   void allocate();
   void grow_scratch();
+  void destroy_scratch();
   void set_cell(MCA_NS::Packing p);
   void detect_packing();
   void set_masses();
