@@ -66,7 +66,7 @@ list(REMOVE_ITEM MCA_SOURCES ${MCA_SOURCE_DIR}/mca_plugin.cpp)
 set(MCA_WARNINGS -Wall -Wextra)
 
 # LAMMPS build settings shared by the MCA build and the plain (plugin host) build.
-set(MCA_LAMMPS_PACKAGES GRANULAR BPM PLUGIN)
+set(MCA_LAMMPS_PACKAGES GRANULAR BPM KSPACE PLUGIN)    # KSPACE: FFTW3 as the FFT library
 if(EXISTS "${LAMMPS_SOURCE_DIR}/src/GRAPHICS")
   list(APPEND MCA_LAMMPS_PACKAGES GRAPHICS)   # dump image lives there from 2026 on
 endif()

@@ -25,26 +25,33 @@ std::string material_for(double nu)
 // Quasi-static uniaxial compression (0.1%, free lateral faces): interior E and nu from the
 // mean stress of the core automata and the displacement of interior rows (as in
 // tools/mca2d_proto.py). 2D returns the plane-strain values.
-Moduli uniaxial(int dim, double nu, MPI_Comm comm = MPI_COMM_SELF)
+// lattice: hex (2D), square (2D), fcc (3D), sc (3D); the nearest distance is d
+Moduli uniaxial(const std::string &lattice, double nu, MPI_Comm comm = MPI_COMM_SELF)
 {
   const double d = 1.0e-3;
+  const int dim = (lattice == "hex" || lattice == "square") ? 2 : 3;
   Sim sim(comm);
   int nsteps;
   double dt, gamma;
   std::string axis;    // loading axis
-  double W, H;         // extent across and along the load
+  // block sizes put the measuring rows and columns (1/4 and 3/4 of the extent) on lattice planes
+  if (lattice == "hex") sim.cmd(hex_block_2d(30, 36, d));
+  else if (lattice == "fcc") sim.cmd(fcc_block_3d(6, 6, 8, d));
+  else if (lattice == "square")
+    sim.cmd("units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
+            "comm_modify vel yes\nlattice sq " + num(d) + "\nregion box block 0 32 0 32 -0.5 0.5\n"
+            "create_box 2 box\ncreate_atoms 1 box\nset type 1 diameter " + num(d));
+  else
+    sim.cmd("units si\ndimension 3\nboundary s s s\natom_style sphere\natom_modify map array\n"
+            "comm_modify vel yes\nneighbor 0.0001 bin\nlattice sc " + num(d) +
+            "\nregion box block 0 16 0 16 0 16\ncreate_box 2 box\ncreate_atoms 1 box\n"
+            "set type 1 diameter " + num(d));
   if (dim == 2) {
-    sim.cmd(hex_block_2d(30, 36, d));
-    W = 29.5 * d;
-    H = 35 * d * std::sqrt(3.0) / 2;
     axis = "y";
     nsteps = 40000;
     dt = 1.0e-8;
     gamma = 0.08;
   } else {
-    sim.cmd(fcc_block_3d(6, 6, 8, d));
-    W = 5.5 * d * std::sqrt(2.0);
-    H = 7.5 * d * std::sqrt(2.0);
     axis = "z";
     nsteps = 16000;
     dt = 1.5e-8;
@@ -56,6 +63,7 @@ Moduli uniaxial(int dim, double nu, MPI_Comm comm = MPI_COMM_SELF)
   const double zlo = sim.eval("bound(all," + axis + "min)");
   const double zhi = sim.eval("bound(all," + axis + "max)");
   const double c0 = sim.eval("bound(all,xmin)"), c1 = sim.eval("bound(all,xmax)");
+  const double W = c1 - c0, H = zhi - zlo;    // extent across and along the load
   const double xc = 0.5 * (c0 + c1), zc = 0.5 * (zlo + zhi);
   auto slab = [&](const std::string &name, double from, double to) {
     std::string r = "region r" + name + " block ";
@@ -124,7 +132,7 @@ class Elastic : public ::testing::TestWithParam<double> {};
 TEST_P(Elastic, V1_hex2d_plane_strain)
 {
   const double nu = GetParam();
-  const Moduli m = uniaxial(2, nu);
+  const Moduli m = uniaxial("hex", nu);
   const double Eps = E_IN / (1 - nu * nu), nups = nu / (1 - nu);
   if (world_rank() == 0)
     std::printf("[ V1 2D hex ] nu=%.2f  E_ps %.5g (exact %.5g, %+.2f%%)  nu_ps %.4f (exact %.4f, %+.2f%%)\n",
@@ -136,10 +144,32 @@ TEST_P(Elastic, V1_hex2d_plane_strain)
 TEST_P(Elastic, V1_fcc3d)
 {
   const double nu = GetParam();
-  const Moduli m = uniaxial(3, nu);
+  const Moduli m = uniaxial("fcc", nu);
   if (world_rank() == 0)
     std::printf("[ V1 3D fcc ] nu=%.2f  E %.5g (exact %.5g, %+.2f%%)  nu %.4f (exact %.4f, %+.2f%%)\n", nu,
                 m.E, E_IN, 100 * (m.E / E_IN - 1), m.nu, nu, 100 * (m.nu / nu - 1));
+  EXPECT_NEAR(m.E / E_IN, 1.0, 0.02);
+  EXPECT_NEAR(m.nu / nu, 1.0, 0.02);
+}
+
+// the closure identity holds on the square and simple cubic cells too (spec section 4)
+TEST_P(Elastic, V1_square2d_plane_strain)
+{
+  const double nu = GetParam();
+  const Moduli m = uniaxial("square", nu);
+  const double Eps = E_IN / (1 - nu * nu), nups = nu / (1 - nu);
+  std::printf("[ V1 2D square ] nu=%.2f  E_ps %.5g (exact %.5g, %+.2f%%)  nu_ps %.4f (exact %.4f, %+.2f%%)\n",
+              nu, m.E, Eps, 100 * (m.E / Eps - 1), m.nu, nups, 100 * (m.nu / nups - 1));
+  EXPECT_NEAR(m.E / Eps, 1.0, 0.02);
+  EXPECT_NEAR(m.nu / nups, 1.0, 0.02);
+}
+
+TEST_P(Elastic, V1_sc3d)
+{
+  const double nu = GetParam();
+  const Moduli m = uniaxial("sc", nu);
+  std::printf("[ V1 3D sc ] nu=%.2f  E %.5g (exact %.5g, %+.2f%%)  nu %.4f (exact %.4f, %+.2f%%)\n", nu,
+              m.E, E_IN, 100 * (m.E / E_IN - 1), m.nu, nu, 100 * (m.nu / nu - 1));
   EXPECT_NEAR(m.E / E_IN, 1.0, 0.02);
   EXPECT_NEAR(m.nu / nu, 1.0, 0.02);
 }
