@@ -28,9 +28,11 @@ namespace MCA_NS {
 
   // The kernels are templated on the dimension D: in 2D (D = 2) z components are zero and
   // spins point along z, so the z arithmetic is left out at compile time.
+  // D = 1: the scalar tangential traction of 2D records
   template <int D> inline double dot(const double *a, const double *b)
   {
-    double s = a[0] * b[0] + a[1] * b[1];
+    double s = a[0] * b[0];
+    if (D >= 2) s += a[1] * b[1];
     if (D == 3) s += a[2] * b[2];
     return s;
   }

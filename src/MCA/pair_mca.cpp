@@ -603,7 +603,8 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
       // is all this pass needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0
       double qa, qb;
       contact_arms(h, radius[a], radius[b], r, qa, qb);
-      const double w = cell.face_area(r0) * elongation<D>(dx, r, v[a], v[b], dt) / r0;
+      // S0 / r0 = face r0
+      const double w = cell.face * r0 * elongation<D>(dx, r, v[a], v[b], dt);
       dtheta[a] += w * qa * invvol[a];
       dtheta[b] += w * qb * invvol[b];
     }
@@ -665,15 +666,15 @@ template <int D> void PairMCA::force_pass(bool update_state)
     if (update_state) {
       pair_kinematics<D>(dx, r, v[a], v[b], omega[a], omega[b], ra * (1.0 + h[H_EPSA]),
                          rb * (1.0 + h[H_EPSB]), dt, kin);
-      // eq. (6): tau follows the contact plane and (3D) the pair's spin about n
-      double twist = 0.0;
+      // eq. (6), 3D: tau follows the contact plane and the pair's spin about n. (2D keeps
+      // tau as its component along t = z x n, which turns with the pair by itself.)
       if (D == 3) {
         const double ws[3] = {omega[a][0] + omega[b][0], omega[a][1] + omega[b][1],
                               omega[a][2] + omega[b][2]};
-        twist = 0.5 * dt * dot<3>(ws, kin.n);
+        const double twist = 0.5 * dt * dot<3>(ws, kin.n);
+        if (linked) rotate_tangential<3>(taul, kin.n, twist);
+        if (contact) rotate_tangential<3>(tauc, kin.n, twist);
       }
-      if (linked) rotate_tangential<D>(taul, kin.n, twist);
-      if (contact) rotate_tangential<D>(tauc, kin.n, twist);
 
       // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
       const PairLaw law = pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
@@ -683,13 +684,20 @@ template <int D> void PairMCA::force_pass(bool update_state)
       h[H_EPSB] += strain_share(dsig, Bb, inv2G[tb]);
       h[H_SIGMA] += dsig;
       // eq. (6)
-      if (linked)
-        for (int d = 0; d < 3; d++) taul[d] += law.kt * kin.dl[d];
+      if (D == 2) {
+        const double dls = -kin.dl[0] * kin.n[1] + kin.dl[1] * kin.n[0];    // dl . t
+        if (linked) taul[0] += law.kt * dls;
+        if (contact) tauc[0] += law.kt * dls;
+      } else {
+        if (linked)
+          for (int d = 0; d < 3; d++) taul[d] += law.kt * kin.dl[d];
+        if (contact)
+          for (int d = 0; d < 3; d++) tauc[d] += law.kt * kin.dl[d];
+      }
       if (contact) {
-        for (int d = 0; d < 3; d++) tauc[d] += law.kt * kin.dl[d];
         // contact: compression only, Coulomb friction
         if (!linked && h[H_SIGMA] > 0.0) h[H_SIGMA] = 0.0;
-        coulomb_limit<D>(tauc, MIN(h[H_SIGMA], 0.0), mu[ta][tb]);
+        coulomb_limit<D == 2 ? 1 : 3>(tauc, MIN(h[H_SIGMA], 0.0), mu[ta][tb]);
       }
     } else {
       // setup: forces from the stored state, no increments
@@ -716,12 +724,22 @@ template <int D> void PairMCA::force_pass(bool update_state)
     const double sigma = h[H_SIGMA];
     // linked part on S0 k_link, contact part on S0 (1 - k_link), plus viscous friction
     double F[3] = {0.0, 0.0, 0.0};
-    if (!contact) {
-      for (int d = 0; d < D; d++) F[d] = S0 * (sigma * n[d] + taul[d]);
+    if (D == 2) {
+      // tangential traction along t = z x n = (-n_y, n_x)
+      double sn = sigma, ts = taul[0];
+      if (contact) {
+        const double vts = -kin.vt[0] * n[1] + kin.vt[1] * n[0];
+        sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
+        ts = klink * taul[0] + (1.0 - klink) * (tauc[0] + eta[ta][tb] * vts);
+      }
+      F[0] = S0 * (sn * n[0] - ts * n[1]);
+      F[1] = S0 * (sn * n[1] + ts * n[0]);
+    } else if (!contact) {
+      for (int d = 0; d < 3; d++) F[d] = S0 * (sigma * n[d] + taul[d]);
     } else {
       const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
       const double visc = eta[ta][tb];
-      for (int d = 0; d < D; d++)
+      for (int d = 0; d < 3; d++)
         F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * kin.vt[d]));
     }
 
@@ -761,7 +779,9 @@ template <int D> void PairMCA::force_pass(bool update_state)
       const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
       const double ss = sigma - sB;
       const double e = S0 *
-          (wn * ss * ss + klink * dot<D>(taul, taul) + (1.0 - klink) * dot<D>(tauc, tauc)) /
+          (wn * ss * ss + klink * dot < D == 2                   ? 1
+               : 3 > (taul, taul) + (1.0 - klink) * dot < D == 2 ? 1
+                                                                 : 3 > (tauc, tauc)) /
           (2.0 * law.kt);
       const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
       const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;

@@ -27,8 +27,9 @@ class PairMCA : public Pair {
   enum History {
     H_MARK = 0,              // +1 as written; -1 after FixNeighHistory's negating transfer
     H_SIGMA,                 // normal specific force (Pa), tension > 0
-    H_TAUL,                  // 3: tangential traction of the linked part on a (Pa)
-    H_TAUC = H_TAUL + 3,     // 3: tangential traction of the contact part on a (Pa)
+    H_TAUL,                  // 3: tangential traction of the linked part on a (Pa);
+                             //    2D: one value, the component along t = z x n
+    H_TAUC = H_TAUL + 3,     // 3: tangential traction of the contact part on a (Pa); 2D: one
     H_KLINK = H_TAUC + 3,    // link fraction k_link in [0,1]
     H_EPSA,                  // accumulated strain share of a: q_a = d_a/2 (1 + eps_a)
     H_EPSB,                  // accumulated strain share of b
