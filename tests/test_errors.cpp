@@ -2,8 +2,13 @@
 // offending item (issue 3, "Bad input").
 #include "mca_test.h"
 
+#include "force.h"
+#include "pair.h"
+
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 
 using namespace mca_test;
 
@@ -156,4 +161,29 @@ TEST(BadInput, compute_without_pair)
                    run_deck,
                "requires pair_style mca");
   EXPECT_ERROR(good_block + "compute c all mca/atom stress\n", "unknown name stress");
+}
+
+// dt above 0.25 of the stable estimate: a warning (not an error), and extract() gives it
+TEST(TimeStep, warning_above_safe_fraction_and_extract)
+{
+  const std::string log = std::string(MCA_BINARY_DIR) + "/dt_warning.log";
+  Sim sim(MPI_COMM_SELF);
+  // d / c_p = 1.614e-7 s for NU33 with d = 1 mm; 5e-8 s is 0.31 of it
+  sim.cmd("log " + log + "\n" + good_block + "pair_style mca\npair_coeff * * " + elastic() +
+          " NU33 NU33\nfix 1 all nve/sphere\nfix 2 all enforce2d\ntimestep 5.0e-8\nrun 0\nlog none");
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("WARNING: Pair style mca: timestep 5e-08 s is above 0.25 of the stable "
+                      "estimate"),
+            std::string::npos);
+  int dim = -1;
+  auto *dtc = static_cast<double *>(sim.lmp->force->pair->extract("dt_stable", dim));
+  ASSERT_NE(dtc, nullptr);
+  EXPECT_EQ(dim, 0);
+  const double G = 72.0e9 / (2 * 1.33), K = 72.0e9 / (3 * (1 - 0.66));
+  EXPECT_NEAR(*dtc, 1.0e-3 / std::sqrt((K + 4 * G / 3) / 2780.0), 1e-12 * *dtc);
+  auto *shear = static_cast<double *>(sim.lmp->force->pair->extract("shear", dim));
+  ASSERT_NE(shear, nullptr);
+  EXPECT_EQ(dim, 1);
+  EXPECT_DOUBLE_EQ(shear[1], G);
 }
