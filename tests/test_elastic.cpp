@@ -127,52 +127,27 @@ Moduli uniaxial(const std::string &lattice, double nu, MPI_Comm comm = MPI_COMM_
 
 }    // namespace
 
+// V1 on one lattice: interior E and nu within 2% of the input (2D: plane-strain values
+// E/(1-nu^2), nu/(1-nu))
+void check_isotropy(const std::string &lattice, double nu)
+{
+  const bool twod = (lattice == "hex" || lattice == "square");
+  const Moduli m = uniaxial(lattice, nu);
+  const double Eref = twod ? E_IN / (1 - nu * nu) : E_IN, nuref = twod ? nu / (1 - nu) : nu;
+  std::printf("[ V1 %s %s ] nu=%.2f  E %.5g (exact %.5g, %+.2f%%)  nu %.4f (exact %.4f, %+.2f%%)\n",
+              twod ? "2D plane strain" : "3D", lattice.c_str(), nu, m.E, Eref, 100 * (m.E / Eref - 1),
+              m.nu, nuref, 100 * (m.nu / nuref - 1));
+  EXPECT_NEAR(m.E / Eref, 1.0, 0.02);
+  EXPECT_NEAR(m.nu / nuref, 1.0, 0.02);
+}
+
 class Elastic : public ::testing::TestWithParam<double> {};
 
-TEST_P(Elastic, V1_hex2d_plane_strain)
-{
-  const double nu = GetParam();
-  const Moduli m = uniaxial("hex", nu);
-  const double Eps = E_IN / (1 - nu * nu), nups = nu / (1 - nu);
-  if (world_rank() == 0)
-    std::printf("[ V1 2D hex ] nu=%.2f  E_ps %.5g (exact %.5g, %+.2f%%)  nu_ps %.4f (exact %.4f, %+.2f%%)\n",
-                nu, m.E, Eps, 100 * (m.E / Eps - 1), m.nu, nups, 100 * (m.nu / nups - 1));
-  EXPECT_NEAR(m.E / Eps, 1.0, 0.02);
-  EXPECT_NEAR(m.nu / nups, 1.0, 0.02);
-}
-
-TEST_P(Elastic, V1_fcc3d)
-{
-  const double nu = GetParam();
-  const Moduli m = uniaxial("fcc", nu);
-  if (world_rank() == 0)
-    std::printf("[ V1 3D fcc ] nu=%.2f  E %.5g (exact %.5g, %+.2f%%)  nu %.4f (exact %.4f, %+.2f%%)\n", nu,
-                m.E, E_IN, 100 * (m.E / E_IN - 1), m.nu, nu, 100 * (m.nu / nu - 1));
-  EXPECT_NEAR(m.E / E_IN, 1.0, 0.02);
-  EXPECT_NEAR(m.nu / nu, 1.0, 0.02);
-}
-
+TEST_P(Elastic, V1_hex2d_plane_strain) { check_isotropy("hex", GetParam()); }
+TEST_P(Elastic, V1_fcc3d) { check_isotropy("fcc", GetParam()); }
 // the closure identity holds on the square and simple cubic cells too (spec section 4)
-TEST_P(Elastic, V1_square2d_plane_strain)
-{
-  const double nu = GetParam();
-  const Moduli m = uniaxial("square", nu);
-  const double Eps = E_IN / (1 - nu * nu), nups = nu / (1 - nu);
-  std::printf("[ V1 2D square ] nu=%.2f  E_ps %.5g (exact %.5g, %+.2f%%)  nu_ps %.4f (exact %.4f, %+.2f%%)\n",
-              nu, m.E, Eps, 100 * (m.E / Eps - 1), m.nu, nups, 100 * (m.nu / nups - 1));
-  EXPECT_NEAR(m.E / Eps, 1.0, 0.02);
-  EXPECT_NEAR(m.nu / nups, 1.0, 0.02);
-}
-
-TEST_P(Elastic, V1_sc3d)
-{
-  const double nu = GetParam();
-  const Moduli m = uniaxial("sc", nu);
-  std::printf("[ V1 3D sc ] nu=%.2f  E %.5g (exact %.5g, %+.2f%%)  nu %.4f (exact %.4f, %+.2f%%)\n", nu,
-              m.E, E_IN, 100 * (m.E / E_IN - 1), m.nu, nu, 100 * (m.nu / nu - 1));
-  EXPECT_NEAR(m.E / E_IN, 1.0, 0.02);
-  EXPECT_NEAR(m.nu / nu, 1.0, 0.02);
-}
+TEST_P(Elastic, V1_square2d_plane_strain) { check_isotropy("square", GetParam()); }
+TEST_P(Elastic, V1_sc3d) { check_isotropy("sc", GetParam()); }
 
 INSTANTIATE_TEST_SUITE_P(PoissonRatios, Elastic, ::testing::Values(0.20, 0.33, 0.45));
 
