@@ -187,3 +187,11 @@ TEST(TimeStep, warning_above_safe_fraction_and_extract)
   EXPECT_EQ(dim, 1);
   EXPECT_DOUBLE_EQ(shear[1], G);
 }
+
+// automata created after the first run would have no per-automaton state: a clear error
+TEST(BadInput, automata_added_after_first_run)
+{
+  EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n" +
+                   run_deck + "\ncreate_atoms 1 single 0.0025 0.0021 0.0 units box\nset type 1 diameter 0.001\nrun 0",
+               "automata were added after the first run", "create all automata before");
+}

@@ -60,6 +60,7 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   link_tol = 0.05;
   cutoff_factor = 1.2;
   links_made = 0;
+  natoms_linked = 0;
   strain_wanted = 0;
   dt_stable_estimate = 0.0;
   dt_reported = 0.0;
@@ -317,6 +318,13 @@ void PairMCA::init_style()
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
+  // The per-automaton store (fix STORE/ATOM) initialises only the automata that exist when it
+  // is created; automata added after the first run would start with undefined state.
+  if (links_made && atom->natoms > natoms_linked)
+    error->all(FLERR,
+               "Pair style mca: {} automata were added after the first run ({} then, {} now); "
+               "create all automata before the first run",
+               atom->natoms - natoms_linked, natoms_linked, atom->natoms);
   if (!fix_store) {
     fix_store = dynamic_cast<FixStoreAtom *>(
         modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", STORE_ID, (int) NSTORE)));
@@ -493,6 +501,7 @@ void PairMCA::compute(int eflag, int vflag)
     for (int i = 0; i < nall; i++) invvol[i] = 1.0 / cell_volume(i);
   }
   const bool first_links = !links_made;
+  if (first_links) natoms_linked = atom->natoms;
   if (domain->dimension == 2) {
     kinematic_pass<2>(update_state);
     links_made = 1;
@@ -932,9 +941,9 @@ static std::string material_text(const std::vector<Material> &mat,
 void PairMCA::write_restart(FILE *fp)
 {
   int ip[3] = {static_cast<int>(packing), links_made, atom->ntypes};
-  double dp[3] = {mass_scale, link_tol, cutoff_factor};
+  double dp[4] = {mass_scale, link_tol, cutoff_factor, static_cast<double>(natoms_linked)};
   fwrite(ip, sizeof(int), 3, fp);
-  fwrite(dp, sizeof(double), 3, fp);
+  fwrite(dp, sizeof(double), 4, fp);
   const std::string text = material_text(mat, ifc, has_ifc);
   int n = static_cast<int>(text.size());
   fwrite(&n, sizeof(int), 1, fp);
@@ -952,13 +961,13 @@ void PairMCA::read_restart(FILE *fp)
   allocate();
   const int me = comm->me;
   int ip[3] = {0, 0, 0};
-  double dp[3] = {0.0, 0.0, 0.0};
+  double dp[4] = {0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
     utils::sfread(FLERR, ip, sizeof(int), 3, fp, nullptr, error);
-    utils::sfread(FLERR, dp, sizeof(double), 3, fp, nullptr, error);
+    utils::sfread(FLERR, dp, sizeof(double), 4, fp, nullptr, error);
   }
   MPI_Bcast(ip, 3, MPI_INT, 0, world);
-  MPI_Bcast(dp, 3, MPI_DOUBLE, 0, world);
+  MPI_Bcast(dp, 4, MPI_DOUBLE, 0, world);
   if (ip[2] != atom->ntypes) error->all(FLERR, "Pair style mca: restart has {} types", ip[2]);
   packing = static_cast<Packing>(ip[0]);
   if (packing != Packing::AUTO) set_cell(packing);
@@ -966,6 +975,7 @@ void PairMCA::read_restart(FILE *fp)
   mass_scale = dp[0];
   link_tol = dp[1];
   cutoff_factor = dp[2];
+  natoms_linked = static_cast<bigint>(dp[3]);
 
   auto read_string = [&]() {
     int n = 0;

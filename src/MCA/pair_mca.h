@@ -80,8 +80,9 @@ class PairMCA : public Pair {
   // settings
   MCA_NS::Packing packing;    // resolved packing (AUTO until detected)
   double mass_scale, link_tol, cutoff_factor;
-  int links_made;       // 1 once the initial links of the first run exist
-  int strain_wanted;    // 1 while eps_eq is used (compute mca/atom eps_eq, fix mca/bond)
+  int links_made;          // 1 once the initial links of the first run exist
+  int strain_wanted;       // 1 while eps_eq is used (compute mca/atom eps_eq, fix mca/bond)
+  bigint natoms_linked;    // automata at the first run (none may be added later)
 
   // materials: the file's blocks, the type -> material map, per-type flat parameters
   std::vector<MCA_NS::Material> mat;
