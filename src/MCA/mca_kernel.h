@@ -20,7 +20,6 @@ namespace MCA_NS {
   // relative motion of one pair over one step
   struct PairKinematics {
     double n[3];     // unit vector a -> b at the end of the step (forces act along it)
-    double r;        // distance at the end of the step
     double dr;       // elongation increment (v_b - v_a).n_mid dt
     double dl[3];    // tangential displacement increment of the contact points
     double vt[3];    // tangential relative velocity of the contact points
@@ -74,7 +73,6 @@ namespace MCA_NS {
                               PairKinematics &k)
   {
     const double rinv = 1.0 / r;
-    k.r = r;
     for (int d = 0; d < 3; ++d) k.n[d] = (D == 3 || d < 2) ? dx[d] * rinv : 0.0;
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     double nm[3];

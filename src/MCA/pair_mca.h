@@ -71,8 +71,6 @@ class PairMCA : public Pair {
   double **store() const;
   double cell_volume(int i) const;
   int material_of_type(int t) const { return type2mat[t]; }
-  const MCA_NS::Material &material(int t) const { return mat[type2mat[t]]; }
-  double dt_stable() const { return dt_stable_estimate; }
   // the strain-increment tensor (eps_eq) is accumulated only while something uses it
   void request_strain() { strain_wanted = 1; }
 
