@@ -8,6 +8,7 @@ set(MCA_TEST_DEFS MCA_REPO_DIR="${PROJECT_SOURCE_DIR}" MCA_BINARY_DIR="${CMAKE_B
 function(mca_test_executable name)
   add_executable(${name} main.cpp ${ARGN})
   target_include_directories(${name} PRIVATE ${LAMMPS_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/lammps/styles
+    ${PROJECT_SOURCE_DIR}/src/MCA
     ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${MCA_TEST_DEFS} LAMMPS_SMALLBIG)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
@@ -15,7 +16,7 @@ function(mca_test_executable name)
 endfunction()
 
 mca_test_executable(test_mca test_elastic.cpp test_contact.cpp test_conservation.cpp
-  test_errors.cpp test_material.cpp)
+  test_errors.cpp test_material.cpp test_plasticity.cpp)
 mca_test_executable(test_parallel test_parallel.cpp)
 mca_test_executable(test_force_styles test_force_styles.cpp)
 
@@ -50,9 +51,11 @@ if(MCA_PLAIN_LAMMPS AND MCA_BUILD_PLUGIN)
 endif()
 
 # the examples run as shipped and check themselves
-add_test(NAME example_elastic COMMAND ${CMAKE_COMMAND} -DLMP=$<TARGET_FILE:lmp>
-  -DDIR=${PROJECT_SOURCE_DIR}/examples/elastic -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example_elastic
-  -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
+foreach(_ex elastic plasticity)
+  add_test(NAME example_${_ex} COMMAND ${CMAKE_COMMAND} -DLMP=$<TARGET_FILE:lmp>
+    -DDIR=${PROJECT_SOURCE_DIR}/examples/${_ex} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example_${_ex}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
+endforeach()
 
 get_property(_tests DIRECTORY PROPERTY TESTS)
 foreach(_t ${_tests})

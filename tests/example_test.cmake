@@ -32,3 +32,12 @@ foreach(_in ${_inputs})
     endforeach()
   endforeach()
 endforeach()
+# an example's plot script runs on what the deck wrote
+if(EXISTS ${DIR}/plot.py)
+  execute_process(COMMAND /usr/bin/python3 ${DIR}/plot.py WORKING_DIRECTORY ${WORK}/examples/case
+    RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+  if(NOT _rc EQUAL 0)
+    message(FATAL_ERROR "plot.py failed (${_rc}):\n${_out}\n${_err}")
+  endif()
+  message(STATUS "plot.py: ${_out}")
+endif()

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -134,6 +135,79 @@ inline std::string fcc_block_3d(int nx, int ny, int nz, double d,
       std::to_string(nz) + "\ncreate_box 2 box\ncreate_atoms 1 box\nreset_atoms id sort yes\nset type 1 diameter " +
       std::to_string(d) + "\n";
 }
+
+
+// Quasi-static uniaxial loading rig for a block made by hex_block_2d or fcc_block_3d (after
+// pair_style/pair_coeff): the bottom layer is held along the load axis (y in 2D, z in 3D),
+// the top layer moves at a set speed, the lateral faces are free, the interior is damped
+// lightly (fix viscous). strain(): engineering strain between interior lattice rows at
+// row_frac and 1 - row_frac of the height; group "core": the central automata (+-0.2 of width and height).
+class UniaxialRig {
+ public:
+  UniaxialRig(Sim &sim, double d, double dt, double gamma, double row_frac = 0.25) :
+      sim(sim), dt(dt)
+  {
+    dim = (lammps_extract_setting(sim.lmp, "dimension") == 3) ? 3 : 2;
+    axis = (dim == 2) ? "y" : "z";
+    const double spacing = (dim == 2) ? d * std::sqrt(3.0) / 2.0 : d / std::sqrt(2.0);
+    zlo = sim.eval("bound(all," + axis + "min)");
+    zhi = sim.eval("bound(all," + axis + "max)");
+    const double c0 = sim.eval("bound(all,xmin)"), c1 = sim.eval("bound(all,xmax)");
+    const double W = c1 - c0, H = zhi - zlo, xc = 0.5 * (c0 + c1), zc = 0.5 * (zlo + zhi);
+    double yc = 0.0, Wy = 0.0;
+    if (dim == 3) {
+      const double y0 = sim.eval("bound(all,ymin)"), y1 = sim.eval("bound(all,ymax)");
+      yc = 0.5 * (y0 + y1);
+      Wy = y1 - y0;
+    }
+    auto block = [&](const std::string &name, double zfrom, double zto, double hx, double hy) {
+      std::string r = "region r" + name + " block " + num(xc - hx) + " " + num(xc + hx) + " ";
+      if (dim == 2) r += num(zfrom) + " " + num(zto) + " INF INF";
+      else r += num(yc - hy) + " " + num(yc + hy) + " " + num(zfrom) + " " + num(zto);
+      sim.cmd(r + " units box\ngroup " + name + " region r" + name);
+    };
+    block("bot", zlo - d, zlo + 0.4 * d, W, Wy);
+    block("top", zhi - 0.4 * d, zhi + d, W, Wy);
+    sim.cmd("group mob subtract all bot top");
+    block("core", zc - 0.2 * H, zc + 0.2 * H, 0.2 * W, 0.2 * Wy);
+    // measuring rows on the lattice planes nearest row_frac and 1 - row_frac of the height
+    const double nplanes = std::round(H / spacing);
+    for (int k = 1; k <= 2; k++) {
+      const double zk = zlo + std::round((k == 1 ? row_frac : 1.0 - row_frac) * nplanes) * spacing;
+      block("row" + std::to_string(k), zk - 0.3 * spacing, zk + 0.3 * spacing, 0.2 * W, 0.2 * Wy);
+    }
+    const std::string null3 = (dim == 2) ? "NULL 0.0 NULL" : "NULL NULL 0.0";
+    sim.cmd("fix mca_rig_nve all nve/sphere\nfix mca_rig_top top setforce " + null3 +
+            "\nfix mca_rig_bot bot setforce " + null3 + "\nfix mca_rig_damp mob viscous " +
+            num(gamma) + "\ntimestep " + num(dt));
+    if (dim == 2) sim.cmd("fix mca_rig_2d all enforce2d");
+    sim.cmd("run 0");
+    L0 = sim.eval("xcm(row2," + axis + ")-xcm(row1," + axis + ")");
+  }
+  // load at engineering strain rate 'rate' (> 0 tension): top speed and a matching linear
+  // velocity field in the interior (no wave at the start or at a reversal)
+  void set_rate(double rate)
+  {
+    const double z0 = sim.eval("bound(bot," + axis + "min)");
+    const double z1 = sim.eval("bound(top," + axis + "max)");
+    const double vtop = rate * (z1 - z0);
+    sim.cmd("velocity top set " + std::string(dim == 2 ? "NULL " + num(vtop) + " NULL"
+                                                       : "NULL NULL " + num(vtop)) + " units box");
+    sim.cmd("velocity mob ramp v" + axis + " 0.0 " + num(vtop) + " " + axis + " " + num(z0) + " " +
+            num(z1) + " sum no units box");
+  }
+  // steps needed for a strain change at a rate
+  int steps_for(double dstrain, double rate) const
+  {
+    return static_cast<int>(std::round(std::fabs(dstrain / rate) / dt));
+  }
+  double strain() { return (sim.eval("xcm(row2," + axis + ")-xcm(row1," + axis + ")") - L0) / L0; }
+
+  Sim &sim;
+  int dim;
+  std::string axis;
+  double dt, zlo, zhi, L0;
+};
 
 }    // namespace mca_test
 

@@ -195,3 +195,40 @@ TEST(BadInput, automata_added_after_first_run)
                    run_deck + "\ncreate_atoms 1 single 0.0025 0.0021 0.0 units box\nset type 1 diameter 0.001\nrun 0",
                "automata were added after the first run", "create all automata before");
 }
+
+// fix mca/plasticity: bad keywords and values, a fix without the pair, two fixes
+TEST(BadInput, fix_mca_plasticity)
+{
+  const std::string plastic = repo_dir() + "/tests/data/plastic.mca";
+  const std::string pair = "pair_style mca\npair_coeff * * " + plastic + " BILIN BILIN\n";
+  EXPECT_ERROR(good_block + "pair_style zero 0.001\npair_coeff * *\nfix p all mca/plasticity\n" +
+                   run_deck,
+               "Fix mca/plasticity requires pair_style mca");
+  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity yield -1e8\n",
+               "yield -1e8 out of range", "valid: > 0 Pa");
+  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity yield 1e8 hardening -5\n",
+               "hardening -5 out of range", "valid: >= 0 Pa");
+  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity hardening 1e9\n",
+               "hardening needs yield");
+  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity curve_end up\n",
+               "curve_end up unknown", "valid: flat extrapolate");
+  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity yield\n", "yield needs a value");
+  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity strength 1\n",
+               "unknown keyword strength", "valid: yield hardening curve_end");
+  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity\nfix q all mca/plasticity\n" + run_deck,
+               "only one such fix");
+}
+
+// a group that leaves out plastic automata: they stay elastic, with a warning that says so
+TEST(BadInput, fix_mca_plasticity_group_warning)
+{
+  const std::string log = std::string(MCA_BINARY_DIR) + "/plastic_warning.log";
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd("log " + log + "\n" + good_block + "pair_style mca\npair_coeff * * " + repo_dir() +
+          "/tests/data/plastic.mca BILIN BILIN\nregion half block INF 0.003 INF INF INF INF units "
+          "box\ngroup half region half\nfix p half mca/plasticity\n" + run_deck + "\nlog none");
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("automata of plastic materials are outside group half; they stay elastic"),
+            std::string::npos);
+}

@@ -12,7 +12,9 @@ namespace {
 
 const double D = 1.0e-3;
 
-std::string deck(int dim, bool newton)
+// plastic: the same collision ten times harder between automata that yield (fix
+// mca/plasticity), so the plastic state is compared too
+std::string deck(int dim, bool newton, bool plastic = false)
 {
   std::string s = "newton " + std::string(newton ? "on" : "off") + "\n";
   if (dim == 2) {
@@ -26,25 +28,29 @@ std::string deck(int dim, bool newton)
   }
   s += "set region rup type 2\n"
        "neighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
-       "pair_style mca\npair_coeff * * " + repo_dir() + "/tests/data/elastic.mca NU33 NU33\n"
+       "pair_style mca\npair_coeff * * " + repo_dir() +
+      (plastic ? "/tests/data/plastic.mca BILIN BILIN\nfix pl all mca/plasticity\n"
+               : "/tests/data/elastic.mca NU33 NU33\n") +
        "fix 1 all nve/sphere\ntimestep 1.0e-8\n"
        "variable vx atom 1000.0+0.4*sin(id*0.7)\n"
-       "variable vy atom -0.5*(y-${ymid})/abs(y-${ymid}+1e-9)+0.3*cos(id*1.3)\n"
+       "variable vy atom " + std::string(plastic ? "-40.0" : "-0.5") +
+      "*(y-${ymid})/abs(y-${ymid}+1e-9)+0.3*cos(id*1.3)\n"
        "variable vz atom " + std::string(dim == 2 ? "0.0" : "0.3*sin(id*2.1)") + "\n"
        "velocity all set v_vx v_vy " + std::string(dim == 2 ? "NULL" : "v_vz") + " units box\n"
        "compute s all mca/atom sxx syy szz sxy nlink ncontact\n"
+       "compute e all mca/atom epl wpl\n"
        "thermo_modify lost error\n";
   if (dim == 2) s += "fix 2 all enforce2d\n";
   return s;
 }
 
 struct State {
-  std::vector<double> x, v, s;
+  std::vector<double> x, v, s, e;    // e: eps_pl, w_pl
 };
 
 State snapshot(Sim &sim)
 {
-  return {sim.gather("x", 3), sim.gather("v", 3), sim.gather("c_s", 6)};
+  return {sim.gather("x", 3), sim.gather("v", 3), sim.gather("c_s", 6), sim.gather("c_e", 2)};
 }
 
 // run fn on a communicator of the first n world ranks; returns true on ranks that took part
@@ -62,7 +68,7 @@ template <typename F> bool on_ranks(int n, F fn)
 }
 
 struct Diff {
-  double x = 0, v = 0, s = 0;
+  double x = 0, v = 0, s = 0, e = 0;
   long counts = 0;
 };
 
@@ -80,6 +86,10 @@ Diff compare(const State &a, const State &b)
     if (k % 6 < 4) d.s = std::max(d.s, std::fabs(a.s[k] - b.s[k]) / smax);
     else d.counts += (a.s[k] != b.s[k]);
   }
+  double emax = 0;
+  for (size_t k = 0; k < a.e.size(); k++) emax = std::max(emax, std::fabs(a.e[k]));
+  for (size_t k = 0; k < a.e.size(); k++)
+    if (emax > 0) d.e = std::max(d.e, std::fabs(a.e[k] - b.e[k]) / emax);
   return d;
 }
 
@@ -87,12 +97,14 @@ void expect_same(const State &ref, const State &got, const std::string &what)
 {
   ASSERT_EQ(ref.x.size(), got.x.size()) << what;
   const Diff d = compare(ref, got);
-  std::printf("[ %s ] max |dx| %.2e m, |dv| %.2e m/s, |ds|/max|s| %.2e, count mismatches %ld\n",
-              what.c_str(), d.x, d.v, d.s, d.counts);
+  std::printf("[ %s ] max |dx| %.2e m, |dv| %.2e m/s, |ds|/max|s| %.2e, |d eps_pl, w_pl|/max "
+              "%.2e, count mismatches %ld\n",
+              what.c_str(), d.x, d.v, d.s, d.e, d.counts);
   // round-off: positions ~1e-2 m carry ~1e-18 m ulps; velocities ~1e3 m/s ~1e-13 m/s ulps
   EXPECT_LT(d.x, 1.0e-14) << what;
   EXPECT_LT(d.v, 1.0e-9) << what;
   EXPECT_LT(d.s, 1.0e-8) << what;
+  EXPECT_LT(d.e, 1.0e-8) << what;
   EXPECT_EQ(d.counts, 0) << what;
 }
 
@@ -100,16 +112,18 @@ const int NSTEPS = 300;
 
 }    // namespace
 
+// parameter: dimension (2, 3), plus 10 for the plastic deck
 class Parallel : public ::testing::TestWithParam<int> {};
 
 TEST_P(Parallel, V9_rank_count_and_newton_invariance)
 {
-  const int dim = GetParam();
+  const int dim = GetParam() % 10;
+  const bool plastic = GetParam() > 10;
   // snapshots while the two halves are in contact (step 100) and after the rebound (300)
   State ref[2];
   on_ranks(1, [&](MPI_Comm comm) {
     Sim sim(comm);
-    sim.cmd(deck(dim, true) + "run 100");
+    sim.cmd(deck(dim, true, plastic) + "run 100");
     ref[0] = snapshot(sim);
     sim.cmd("run " + std::to_string(NSTEPS - 100));
     ref[1] = snapshot(sim);
@@ -121,6 +135,12 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
     }
     EXPECT_GT(nc, 10.0);
     EXPECT_GT(nl, 100.0);
+    if (plastic) {    // and plasticity
+      double epl = 0;
+      for (size_t k = 0; k < ref[1].e.size(); k += 2) epl = std::max(epl, ref[1].e[k]);
+      std::printf("[ %dD plastic ] largest eps_pl %.3e\n", dim, epl);
+      EXPECT_GT(epl, 1.0e-4);
+    }
   });
   for (int n : {1, 2, 4}) {
     if (n > world_size()) continue;
@@ -129,14 +149,14 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
       State got[2];
       on_ranks(n, [&](MPI_Comm comm) {
         Sim sim(comm);
-        sim.cmd(deck(dim, newton) + "run 100");
+        sim.cmd(deck(dim, newton, plastic) + "run 100");
         got[0] = snapshot(sim);
         sim.cmd("run " + std::to_string(NSTEPS - 100));
         got[1] = snapshot(sim);
       });
       if (world_rank() == 0)
         for (int k = 0; k < 2; k++)
-          expect_same(ref[k], got[k], std::to_string(dim) + "D np " + std::to_string(n) + " newton " +
+          expect_same(ref[k], got[k], std::to_string(dim) + (plastic ? "D plastic" : "D") + " np " + std::to_string(n) + " newton " +
                                           (newton ? "on" : "off") + (k ? " step 300" : " step 100"));
     }
   }
@@ -144,26 +164,28 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
 
 TEST_P(Parallel, V10_restart_equals_continuous_run)
 {
-  const int dim = GetParam();
+  const int dim = GetParam() % 10;
+  const bool plastic = GetParam() > 10;
   const int n = world_size();
-  const std::string file = std::string(MCA_BINARY_DIR) + "/v10_" + std::to_string(dim) + "d_np" +
+  const std::string file = std::string(MCA_BINARY_DIR) + "/v10_" + std::to_string(GetParam()) + "d_np" +
       std::to_string(n) + ".restart";
   State cont, restarted;
   on_ranks(n, [&](MPI_Comm comm) {
     Sim sim(comm);
-    sim.cmd(deck(dim, true) + "run " + std::to_string(NSTEPS / 2) + "\nwrite_restart " + file +
+    sim.cmd(deck(dim, true, plastic) + "run " + std::to_string(NSTEPS / 2) + "\nwrite_restart " + file +
             "\nrun " + std::to_string(NSTEPS / 2));
     cont = snapshot(sim);
   });
   on_ranks(n, [&](MPI_Comm comm) {
     Sim sim(comm);
     sim.cmd("read_restart " + file + "\nneighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
-            "fix 1 all nve/sphere\ncompute s all mca/atom sxx syy szz sxy nlink ncontact\n" +
+            "fix 1 all nve/sphere\ncompute s all mca/atom sxx syy szz sxy nlink ncontact\n"
+            "compute e all mca/atom epl wpl\n" + std::string(plastic ? "fix pl all mca/plasticity\n" : "") +
             std::string(dim == 2 ? "fix 2 all enforce2d\n" : "") + "run " + std::to_string(NSTEPS / 2));
     restarted = snapshot(sim);
   });
   if (world_rank() == 0)
-    expect_same(cont, restarted, std::to_string(dim) + "D restart np " + std::to_string(n));
+    expect_same(cont, restarted, std::to_string(dim) + (plastic ? "D plastic" : "D") + " restart np " + std::to_string(n));
 }
 
-INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3));
+INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13));

@@ -6,6 +6,7 @@
 #include "version.h"
 
 #include "compute_mca_atom.h"
+#include "fix_mca_plasticity.h"
 #include "pair_mca.h"
 
 using namespace LAMMPS_NS;
@@ -18,6 +19,11 @@ static Pair *pair_mca_creator(LAMMPS *lmp)
 static Compute *compute_mca_atom_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new ComputeMCAAtom(lmp, argc, argv);
+}
+
+static Fix *fix_mca_plasticity_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixMCAPlasticity(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -38,5 +44,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "mca/atom";
   plugin.info = "MCA per-automaton output";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_mca_atom_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "mca/plasticity";
+  plugin.info = "MCA von Mises plasticity (Wilkins radial return)";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_mca_plasticity_creator;
   (*register_plugin)(&plugin, lmp);
 }

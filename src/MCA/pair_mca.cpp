@@ -8,6 +8,10 @@
      pass 1  force_pass(): elastic increments (5)-(6) with B = (K - 2G/3) d theta,
              contact law, forces, torques, average stress tensor (7) (reverse comm)
      finish_atoms(): 2D plane-strain sigma_zz, per-automaton store, energy
+   With fix mca/plasticity pass 1 is staged:
+     increment_pass(): increments and the trial tensor (7) (reverse comm)
+     atom_stage(): radial return (8) by the fix, M and sigma_mean to ghosts
+     force_pass(): plastic correction of each pair, then forces as above
 ------------------------------------------------------------------------- */
 
 #include "pair_mca.h"
@@ -17,6 +21,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_dummy.h"
+#include "fix_mca_plasticity.h"
 #include "fix_neigh_history.h"
 #include "fix_store_atom.h"
 #include "force.h"
@@ -35,7 +40,7 @@ using namespace LAMMPS_NS;
 using namespace MCA_NS;
 
 namespace {
-enum { REV_DTHETA, FWD_THETA, REV_STRESS, REV_COUNT };
+enum { REV_DTHETA, FWD_THETA, REV_TRIAL, FWD_PLASTIC, REV_STRESS, REV_COUNT };
 constexpr double SAFE_DT_FRACTION = 0.25;    // warn above this fraction of d/c_p
 constexpr double BIG_SIZE = 1.0e300;
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
@@ -73,7 +78,9 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
 
   nmax = 0;
   de = stress = counts = nullptr;
-  dtheta = theta = invvol = nullptr;
+  dtheta = theta = invvol = Mfac = smean = nullptr;
+  rev_de = 0;
+  fix_plastic = nullptr;
   comm_stage = REV_DTHETA;
 
   fix_history = nullptr;
@@ -120,6 +127,8 @@ void PairMCA::destroy_scratch()
   memory->destroy(dtheta);
   memory->destroy(theta);
   memory->destroy(invvol);
+  memory->destroy(Mfac);
+  memory->destroy(smean);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -332,6 +341,11 @@ void PairMCA::init_style()
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
   strain_wanted = 0;    // set again by the computes and fixes that use eps_eq (their init)
 
+  // the MCA fixes this pair calls inside compute() (spec section 11)
+  const auto plastic_fixes = modify->get_fix_by_style("^mca/plasticity");
+  fix_plastic = plastic_fixes.empty() ? nullptr
+                                      : dynamic_cast<FixMCAPlasticity *>(plastic_fixes[0]);
+
   if (packing != Packing::AUTO) {
     set_cell(packing);
     set_masses();
@@ -480,6 +494,8 @@ void PairMCA::grow_scratch()
   memory->create(dtheta, nmax, "pair:mca:dtheta");
   memory->create(theta, nmax, "pair:mca:theta");
   memory->create(invvol, nmax, "pair:mca:invvol");
+  memory->create(Mfac, nmax, "pair:mca:M");
+  memory->create(smean, nmax, "pair:mca:smean");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -502,16 +518,30 @@ void PairMCA::compute(int eflag, int vflag)
   }
   const bool first_links = !links_made;
   if (first_links) natoms_linked = atom->natoms;
+  // staged step (spec section 3) when plasticity corrects the trial state; else fused
+  const bool staged = update_state && fix_plastic;
   if (domain->dimension == 2) {
     kinematic_pass<2>(update_state);
     links_made = 1;
-    force_pass<2>(update_state);
+    if (staged) {
+      increment_pass<2>();
+      atom_stage();
+      force_pass<2, true>(update_state);
+    } else {
+      force_pass<2, false>(update_state);
+    }
   } else {
     kinematic_pass<3>(update_state);
     links_made = 1;
-    force_pass<3>(update_state);
+    if (staged) {
+      increment_pass<3>();
+      atom_stage();
+      force_pass<3, true>(update_state);
+    } else {
+      force_pass<3, false>(update_state);
+    }
   }
-  finish_atoms(update_state, first_links);
+  finish_atoms(update_state, first_links, staged);
 }
 
 /* ----------------------------------------------------------------------
@@ -634,123 +664,264 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
 }
 
 /* ----------------------------------------------------------------------
-   pass 1: elastic increments (5)-(6), contact law, forces, torques, tensor (7)
+   eqs. (5)-(6) for one pair: rotate the tangential tractions with the pair, add the
+   normal and tangential increments, then the contact law (compression only, Coulomb)
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::force_pass(bool update_state)
+template <int D> void PairMCA::increment_pair(const ActivePair &p, PairKinematics &kin)
 {
   double **v = atom->v, **omega = atom->omega;
+  double *radius = atom->radius;
+  const int a = p.a, b = p.b;
+  const int ta = atom->type[a], tb = atom->type[b];
+  const double ra = radius[a], rb = radius[b];
+  double *h = p.h;
+  double *taul = &h[H_TAUL], *tauc = &h[H_TAUC];
+  const double klink = h[H_KLINK];
+  // the linked part's traction lives while k_link > 0, the contact part's while
+  // k_link < 1 (a contact part appears stress-free when a link starts to break)
+  const bool linked = klink > 0.0, contact = klink < 1.0;
+  const double dt = update->dt;
+
+  pair_kinematics<D>(p.dx, p.r, v[a], v[b], omega[a], omega[b], ra * (1.0 + h[H_EPSA]),
+                     rb * (1.0 + h[H_EPSB]), dt, kin);
+  // eq. (6), 3D: tau follows the contact plane and the pair's spin about n. (2D keeps
+  // tau as its component along t = z x n, which turns with the pair by itself.)
+  if (D == 3) {
+    const double ws[3] = {omega[a][0] + omega[b][0], omega[a][1] + omega[b][1],
+                          omega[a][2] + omega[b][2]};
+    const double twist = 0.5 * dt * dot<3>(ws, kin.n);
+    if (linked) rotate_tangential<3>(taul, kin.n, twist);
+    if (contact) rotate_tangential<3>(tauc, kin.n, twist);
+  }
+
+  // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
+  const PairLaw law = pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
+  const double Ba = lam[ta] * dtheta[a], Bb = lam[tb] * dtheta[b];
+  const double dsig = normal_increment(law, kin.dr, Ba, Bb);
+  h[H_EPSA] += strain_share(dsig, Ba, inv2G[ta]);
+  h[H_EPSB] += strain_share(dsig, Bb, inv2G[tb]);
+  h[H_SIGMA] += dsig;
+  // eq. (6)
+  if (D == 2) {
+    const double dls = -kin.dl[0] * kin.n[1] + kin.dl[1] * kin.n[0];    // dl . t
+    if (linked) taul[0] += law.kt * dls;
+    if (contact) tauc[0] += law.kt * dls;
+  } else {
+    if (linked)
+      for (int d = 0; d < 3; d++) taul[d] += law.kt * kin.dl[d];
+    if (contact)
+      for (int d = 0; d < 3; d++) tauc[d] += law.kt * kin.dl[d];
+  }
+  if (contact) contact_law<D>(h, mu[ta][tb]);
+}
+
+/* ----------------------------------------------------------------------
+   contact (unlinked) part: compression only, Coulomb friction |tau| <= mu |sigma|
+------------------------------------------------------------------------- */
+
+template <int D> inline void PairMCA::contact_law(double *h, double mu_ab)
+{
+  if (!(h[H_KLINK] > 0.0) && h[H_SIGMA] > 0.0) h[H_SIGMA] = 0.0;
+  coulomb_limit<D == 2 ? 1 : 3>(&h[H_TAUC], MIN(h[H_SIGMA], 0.0), mu_ab);
+}
+
+/* ----------------------------------------------------------------------
+   setup: forces from the stored state, no increments
+------------------------------------------------------------------------- */
+
+static inline void static_kinematics(const double *dx, double r, PairKinematics &kin)
+{
+  const double rinv = 1.0 / r;
+  for (int d = 0; d < 3; d++) {
+    kin.n[d] = dx[d] * rinv;
+    kin.vt[d] = kin.dl[d] = 0.0;
+  }
+  kin.dr = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   force on a of one pair: linked part on S0 k_link, contact part on S0 (1 - k_link)
+   with viscous friction, F = S (sigma n + tau)
+------------------------------------------------------------------------- */
+
+template <int D>
+inline void PairMCA::traction_force(const ActivePair &p, const PairKinematics &kin, double *F) const
+{
+  const double *h = p.h;
+  const double *n = kin.n;
+  const double S0 = cell.face_area(atom->radius[p.a] + atom->radius[p.b]);
+  const double klink = h[H_KLINK];
+  const double sigma = h[H_SIGMA];
+  const double *taul = &h[H_TAUL], *tauc = &h[H_TAUC];
+  if (D == 2) {
+    // tangential traction along t = z x n = (-n_y, n_x)
+    double sn = sigma, ts = taul[0];
+    if (klink < 1.0) {
+      const double visc = eta[atom->type[p.a]][atom->type[p.b]];
+      const double vts = -kin.vt[0] * n[1] + kin.vt[1] * n[0];
+      sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
+      ts = klink * taul[0] + (1.0 - klink) * (tauc[0] + visc * vts);
+    }
+    F[0] = S0 * (sn * n[0] - ts * n[1]);
+    F[1] = S0 * (sn * n[1] + ts * n[0]);
+    F[2] = 0.0;
+  } else if (klink == 1.0) {
+    for (int d = 0; d < 3; d++) F[d] = S0 * (sigma * n[d] + taul[d]);
+  } else {
+    const double visc = eta[atom->type[p.a]][atom->type[p.b]];
+    const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
+    for (int d = 0; d < 3; d++)
+      F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * kin.vt[d]));
+  }
+}
+
+/* ----------------------------------------------------------------------
+   strain-increment tensor de^i = (1/Omega_i) sum_j S0 q n (x) (dr n + dl) / r0
+------------------------------------------------------------------------- */
+
+template <int D>
+inline void PairMCA::add_strain(const ActivePair &p, const PairKinematics &kin, double qa,
+                                double qb)
+{
+  const double r0 = atom->radius[p.a] + atom->radius[p.b];
+  const double S0 = cell.face_area(r0);
+  const double *n = kin.n;
+  const double r0inv = 1.0 / r0;
+  const double e[3] = {(kin.dr * n[0] + kin.dl[0]) * r0inv, (kin.dr * n[1] + kin.dl[1]) * r0inv,
+                       (kin.dr * n[2] + kin.dl[2]) * r0inv};
+  add_face_tensor<D>(de[p.a], S0 * qa * invvol[p.a], n, e);
+  add_face_tensor<D>(de[p.b], S0 * qb * invvol[p.b], n, e);
+}
+
+/* ----------------------------------------------------------------------
+   eq. (8), the pair's share: both automata's corrections, averaged so that
+   sigma_ij = sigma_ji ("mean rule", doc/fix_mca_plasticity.rst):
+     sigma' = [(sigma - sm_a) M_a + sm_a + (sigma - sm_b) M_b + sm_b] / 2
+     tau'   = tau (M_a + M_b) / 2
+------------------------------------------------------------------------- */
+
+template <int D> inline void PairMCA::plastic_correction(const ActivePair &p)
+{
+  const double Ma = Mfac[p.a], Mb = Mfac[p.b];
+  if (Ma == 1.0 && Mb == 1.0) return;
+  double *h = p.h;
+  const double sa = smean[p.a], sb = smean[p.b];
+  const double s = h[H_SIGMA];
+  h[H_SIGMA] = 0.5 * ((s - sa) * Ma + sa + (s - sb) * Mb + sb);
+  const double m = 0.5 * (Ma + Mb);
+  for (int d = 0; d < (D == 2 ? 1 : 3); d++) {
+    h[H_TAUL + d] *= m;
+    h[H_TAUC + d] *= m;
+  }
+  if (h[H_KLINK] < 1.0) contact_law<D>(h, mu[atom->type[p.a]][atom->type[p.b]]);
+}
+
+/* ----------------------------------------------------------------------
+   staged pass 1 (with plasticity): increments and each automaton's trial tensor (7)
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::increment_pass()
+{
+  double *radius = atom->radius;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
+  if (strain_wanted)
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k < 6; k++) de[i][k] = 0.0;
+  if (kins.size() < active.size()) kins.resize(active.size());
+
+  const size_t np = active.size();
+  for (size_t k = 0; k < np; k++) {
+    const ActivePair &p = active[k];
+    PairKinematics &kin = kins[k];
+    increment_pair<D>(p, kin);
+    double qa, qb;
+    contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
+    if (strain_wanted) add_strain<D>(p, kin, qa, qb);
+    double F[3];
+    traction_force<D>(p, kin, F);
+    add_face_tensor<D>(stress[p.a], qa * invvol[p.a], kin.n, F);
+    add_face_tensor<D>(stress[p.b], qb * invvol[p.b], kin.n, F);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   staged step 3 (spec section 3): per automaton, the trial tensor with the 2D
+   plane-strain sigma_zz, the radial return (fix mca/plasticity), then the correction
+   factors and mean stresses to the ghosts
+------------------------------------------------------------------------- */
+
+void PairMCA::atom_stage()
+{
+  if (force->newton_pair) {
+    comm_stage = REV_TRIAL;
+    comm->reverse_comm(this, strain_wanted ? 12 : 6);
+  }
+  double **s = fix_store->astore;
+  const int nlocal = atom->nlocal;
+  const int *type = atom->type;
+  const int twod = (domain->dimension == 2);
+  if (twod)
+    for (int i = 0; i < nlocal; i++) {
+      // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
+      stress[i][2] = s[i][S_SIGMA + 2] + lam[type[i]] * dtheta[i];
+      stress[i][4] = stress[i][5] = 0.0;
+    }
+  fix_plastic->radial_return(nlocal, stress, Mfac, s);
+  for (int i = 0; i < nlocal; i++) {
+    smean[i] = tensor_mean(stress[i]);    // the return keeps the mean
+    if (twod) s[i][S_SIGMA + 2] = stress[i][2];
+  }
+  comm_stage = FWD_PLASTIC;
+  comm->forward_comm(this, 2);
+}
+
+/* ----------------------------------------------------------------------
+   force pass: (fused) increments, or (staged) the plastic correction; then forces,
+   torques, the average stress tensor (7), counts, energy and virial
+------------------------------------------------------------------------- */
+
+template <int D, bool STAGED> void PairMCA::force_pass(bool update_state)
+{
   double **f = atom->f, **torque = atom->torque;
   double *radius = atom->radius;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
-  const double dt = update->dt;
 
   for (int i = 0; i < nall; i++) {
     for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
     counts[i][0] = counts[i][1] = counts[i][2] = 0.0;
   }
-  if (strain_wanted)
+  if (!STAGED && strain_wanted)
     for (int i = 0; i < nall; i++)
       for (int k = 0; k < 6; k++) de[i][k] = 0.0;
-  PairKinematics kin;
+  PairKinematics kin_fused;
 
-  // the pairs that pass 0 kept, with their geometry
-  for (const ActivePair &p : active) {
-    double *h = p.h;
+  const size_t np = active.size();
+  for (size_t k = 0; k < np; k++) {
+    const ActivePair &p = active[k];
     const int a = p.a, b = p.b;
-    const int ta = type[a], tb = type[b];
-    const double *dx = p.dx;
-    const double r = p.r;
-    const double ra = radius[a], rb = radius[b], r0 = ra + rb;
-    const double S0 = cell.face_area(r0);
-    double *taul = &h[H_TAUL], *tauc = &h[H_TAUC];
-    const double klink = h[H_KLINK];
-    // the linked part's traction lives while k_link > 0, the contact part's while
-    // k_link < 1 (a contact part appears stress-free when a link starts to break)
-    const bool linked = klink > 0.0, contact = klink < 1.0;
-
-    if (update_state) {
-      pair_kinematics<D>(dx, r, v[a], v[b], omega[a], omega[b], ra * (1.0 + h[H_EPSA]),
-                         rb * (1.0 + h[H_EPSB]), dt, kin);
-      // eq. (6), 3D: tau follows the contact plane and the pair's spin about n. (2D keeps
-      // tau as its component along t = z x n, which turns with the pair by itself.)
-      if (D == 3) {
-        const double ws[3] = {omega[a][0] + omega[b][0], omega[a][1] + omega[b][1],
-                              omega[a][2] + omega[b][2]};
-        const double twist = 0.5 * dt * dot<3>(ws, kin.n);
-        if (linked) rotate_tangential<3>(taul, kin.n, twist);
-        if (contact) rotate_tangential<3>(tauc, kin.n, twist);
-      }
-
-      // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
-      const PairLaw law = pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
-      const double Ba = lam[ta] * dtheta[a], Bb = lam[tb] * dtheta[b];
-      const double dsig = normal_increment(law, kin.dr, Ba, Bb);
-      h[H_EPSA] += strain_share(dsig, Ba, inv2G[ta]);
-      h[H_EPSB] += strain_share(dsig, Bb, inv2G[tb]);
-      h[H_SIGMA] += dsig;
-      // eq. (6)
-      if (D == 2) {
-        const double dls = -kin.dl[0] * kin.n[1] + kin.dl[1] * kin.n[0];    // dl . t
-        if (linked) taul[0] += law.kt * dls;
-        if (contact) tauc[0] += law.kt * dls;
-      } else {
-        if (linked)
-          for (int d = 0; d < 3; d++) taul[d] += law.kt * kin.dl[d];
-        if (contact)
-          for (int d = 0; d < 3; d++) tauc[d] += law.kt * kin.dl[d];
-      }
-      if (contact) {
-        // contact: compression only, Coulomb friction
-        if (!linked && h[H_SIGMA] > 0.0) h[H_SIGMA] = 0.0;
-        coulomb_limit<D == 2 ? 1 : 3>(tauc, MIN(h[H_SIGMA], 0.0), mu[ta][tb]);
-      }
+    double *h = p.h;
+    const PairKinematics &kin = STAGED ? kins[k] : kin_fused;
+    if (STAGED) {
+      plastic_correction<D>(p);
+    } else if (update_state) {
+      increment_pair<D>(p, kin_fused);
     } else {
-      // setup: forces from the stored state, no increments
-      const double rinv = 1.0 / r;
-      for (int d = 0; d < 3; d++) {
-        kin.n[d] = dx[d] * rinv;
-        kin.vt[d] = kin.dl[d] = 0.0;
-      }
-      kin.dr = 0.0;
+      static_kinematics(p.dx, p.r, kin_fused);
     }
-    const double *n = kin.n;
+    const double ra = radius[a], rb = radius[b];
     double qa, qb;
-    contact_arms(h, ra, rb, r, qa, qb);
-    const double wa = qa * invvol[a], wb = qb * invvol[b];
-    if (update_state && strain_wanted) {
-      // strain-increment tensor de^i = (1/Omega_i) sum_j S0 q n (x) (dr n + dl) / r0
-      const double r0inv = 1.0 / r0;
-      const double e[3] = {(kin.dr * n[0] + kin.dl[0]) * r0inv, (kin.dr * n[1] + kin.dl[1]) * r0inv,
-                           (kin.dr * n[2] + kin.dl[2]) * r0inv};
-      add_face_tensor<D>(de[a], S0 * wa, n, e);
-      add_face_tensor<D>(de[b], S0 * wb, n, e);
-    }
+    contact_arms(h, ra, rb, p.r, qa, qb);
+    if (!STAGED && update_state && strain_wanted) add_strain<D>(p, kin, qa, qb);
 
-    const double sigma = h[H_SIGMA];
-    // linked part on S0 k_link, contact part on S0 (1 - k_link), plus viscous friction
-    double F[3] = {0.0, 0.0, 0.0};
-    if (D == 2) {
-      // tangential traction along t = z x n = (-n_y, n_x)
-      double sn = sigma, ts = taul[0];
-      if (contact) {
-        const double vts = -kin.vt[0] * n[1] + kin.vt[1] * n[0];
-        sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
-        ts = klink * taul[0] + (1.0 - klink) * (tauc[0] + eta[ta][tb] * vts);
-      }
-      F[0] = S0 * (sn * n[0] - ts * n[1]);
-      F[1] = S0 * (sn * n[1] + ts * n[0]);
-    } else if (!contact) {
-      for (int d = 0; d < 3; d++) F[d] = S0 * (sigma * n[d] + taul[d]);
-    } else {
-      const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
-      const double visc = eta[ta][tb];
-      for (int d = 0; d < 3; d++)
-        F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * kin.vt[d]));
-    }
+    double F[3];
+    traction_force<D>(p, kin, F);
+    const double *n = kin.n;
 
     // torques q n x F (2D: z only)
     const double nxF[3] = {D == 3 ? n[1] * F[2] - n[2] * F[1] : 0.0,
@@ -769,9 +940,11 @@ template <int D> void PairMCA::force_pass(bool update_state)
       else
         torque[b][2] += qb * nxF[2];
     }
-    add_face_tensor<D>(stress[a], wa, n, F);
-    add_face_tensor<D>(stress[b], wb, n, F);
-    if (linked) {
+    add_face_tensor<D>(stress[a], qa * invvol[a], n, F);
+    add_face_tensor<D>(stress[b], qb * invvol[b], n, F);
+    const double klink = h[H_KLINK];
+    const double S0 = cell.face_area(ra + rb);
+    if (klink > 0.0) {
       counts[a][0] += 1.0;
       counts[b][0] += 1.0;
       counts[a][2] += S0 * klink;
@@ -783,14 +956,16 @@ template <int D> void PairMCA::force_pass(bool update_state)
     if (eflag_either) {
       // stored elastic energy of the pair's springs: the stored sigma less its mean-stress
       // part sigma_B (the volumetric energy is the automata's, see finish_atoms)
+      const int ta = type[a], tb = type[b];
       const PairLaw law = pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
+      const double sigma = h[H_SIGMA];
       const double sB = law.wa * lam[ta] * theta[a] + law.wb * lam[tb] * theta[b];
       const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
       const double ss = sigma - sB;
+      constexpr int DT = (D == 2) ? 1 : 3;
       const double e = S0 *
-          (wn * ss * ss + klink * dot < D == 2                   ? 1
-               : 3 > (taul, taul) + (1.0 - klink) * dot < D == 2 ? 1
-                                                                 : 3 > (tauc, tauc)) /
+          (wn * ss * ss + klink * dot<DT>(&h[H_TAUL], &h[H_TAUL]) +
+           (1.0 - klink) * dot<DT>(&h[H_TAUC], &h[H_TAUC])) /
           (2.0 * law.kt);
       const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
       const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;
@@ -802,7 +977,8 @@ template <int D> void PairMCA::force_pass(bool update_state)
     }
     // virial: force on a, x_a - x_b
     if (evflag)
-      ev_tally_xyz(a, b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -dx[0], -dx[1], -dx[2]);
+      ev_tally_xyz(a, b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0], -p.dx[1],
+                   -p.dx[2]);
   }
 }
 
@@ -810,11 +986,13 @@ template <int D> void PairMCA::force_pass(bool update_state)
    per automaton: tensor (7) with the 2D plane-strain sigma_zz, counts, energy
 ------------------------------------------------------------------------- */
 
-void PairMCA::finish_atoms(bool update_state, bool first_links)
+void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
 {
+  // in the staged step de was completed (reverse-communicated) before the return
+  rev_de = strain_wanted && !staged;
   if (force->newton_pair) {
     comm_stage = REV_STRESS;
-    comm->reverse_comm(this, strain_wanted ? 15 : 9);
+    comm->reverse_comm(this, rev_de ? 15 : 9);
   }
   double **s = fix_store->astore;
   int *type = atom->type;
@@ -822,13 +1000,13 @@ void PairMCA::finish_atoms(bool update_state, bool first_links)
   for (int i = 0; i < atom->nlocal; i++) {
     double *si = &s[i][S_SIGMA];
     if (twod) {
-      // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
-      if (update_state) si[2] += lam[type[i]] * dtheta[i];
+      // d sigma_zz = (K - 2G/3)(de_xx + de_yy) (staged: done, and returned, in atom_stage)
+      if (update_state && !staged) si[2] += lam[type[i]] * dtheta[i];
       stress[i][2] = si[2];
       stress[i][4] = stress[i][5] = 0.0;
     }
     for (int k = 0; k < 6; k++) si[k] = stress[i][k];
-    if (strain_wanted) s[i][S_EPSEQ] += equivalent_strain(de[i]);    // de is zero in setup
+    if (strain_wanted && update_state) s[i][S_EPSEQ] += equivalent_strain(de[i]);
     s[i][S_NLINK] = counts[i][0];
     s[i][S_NCONTACT] = counts[i][1];
     s[i][S_AREA] = counts[i][2];
@@ -847,9 +1025,16 @@ void PairMCA::finish_atoms(bool update_state, bool first_links)
 int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   int m = 0;
-  for (int k = 0; k < n; k++) {
-    buf[m++] = dtheta[list_[k]];
-    buf[m++] = theta[list_[k]];
+  if (comm_stage == FWD_PLASTIC) {
+    for (int k = 0; k < n; k++) {
+      buf[m++] = Mfac[list_[k]];
+      buf[m++] = smean[list_[k]];
+    }
+  } else {
+    for (int k = 0; k < n; k++) {
+      buf[m++] = dtheta[list_[k]];
+      buf[m++] = theta[list_[k]];
+    }
   }
   return m;
 }
@@ -857,9 +1042,16 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
 void PairMCA::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++) {
-    dtheta[i] = buf[m++];
-    theta[i] = buf[m++];
+  if (comm_stage == FWD_PLASTIC) {
+    for (int i = first; i < first + n; i++) {
+      Mfac[i] = buf[m++];
+      smean[i] = buf[m++];
+    }
+  } else {
+    for (int i = first; i < first + n; i++) {
+      dtheta[i] = buf[m++];
+      theta[i] = buf[m++];
+    }
   }
 }
 
@@ -872,6 +1064,10 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
     } else if (comm_stage == REV_STRESS) {
       for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
       for (int k = 0; k < 3; k++) buf[m++] = counts[i][k];
+      if (rev_de)
+        for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
+    } else if (comm_stage == REV_TRIAL) {
+      for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
       if (strain_wanted)
         for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
     } else {
@@ -891,6 +1087,10 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
     } else if (comm_stage == REV_STRESS) {
       for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
       for (int c = 0; c < 3; c++) counts[i][c] += buf[m++];
+      if (rev_de)
+        for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
+    } else if (comm_stage == REV_TRIAL) {
+      for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
       if (strain_wanted)
         for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
     } else {

@@ -13,6 +13,7 @@ PairStyle(mca,PairMCA);
 #define LMP_PAIR_MCA_H
 
 #include "mca_cell.h"
+#include "mca_kernel.h"
 #include "mca_material.h"
 #include "pair.h"
 
@@ -71,6 +72,7 @@ class PairMCA : public Pair {
   double **store() const;
   double cell_volume(int i) const;
   int material_of_type(int t) const { return type2mat[t]; }
+  const MCA_NS::Material &type_material(int t) const { return mat[type2mat[t]]; }
   // the strain-increment tensor (eps_eq) is accumulated only while something uses it
   void request_strain() { strain_wanted = 1; }
 
@@ -99,6 +101,7 @@ class PairMCA : public Pair {
   class FixNeighHistory *fix_history;
   class FixDummy *fix_dummy;
   class FixStoreAtom *fix_store;
+  class FixMCAPlasticity *fix_plastic;    // null without plasticity
 
   // per-atom scratch (owned + ghost), grown with atom->nmax
   int nmax;
@@ -108,7 +111,10 @@ class PairMCA : public Pair {
   double *dtheta;     // volumetric strain increment (forward-communicated)
   double *theta;      // accumulated volumetric strain (forward-communicated)
   double *invvol;     // 1 / Omega of each automaton
+  double *Mfac;       // plastic correction factor sigma_pl / sigma_eq (1 = elastic)
+  double *smean;      // trial mean stress of each automaton (plastic correction)
   int comm_stage;
+  int rev_de;    // 1 if the final reverse communication carries de
 
   // pairs with a record, found by pass 0 and used by pass 1 (canonical orientation)
   struct ActivePair {
@@ -118,6 +124,7 @@ class PairMCA : public Pair {
     double dx[3];    // x_b - x_a
   };
   std::vector<ActivePair> active;
+  std::vector<MCA_NS::PairKinematics> kins;    // their kinematics (staged step only)
 
   void allocate();
   void grow_scratch();
@@ -127,8 +134,18 @@ class PairMCA : public Pair {
   void set_masses();
   void set_type_parameters();
   template <int D> void kinematic_pass(bool update_state);
-  template <int D> void force_pass(bool update_state);
-  void finish_atoms(bool update_state, bool first_links);
+  template <int D> void increment_pass();
+  void atom_stage();
+  template <int D, bool STAGED> void force_pass(bool update_state);
+  void finish_atoms(bool update_state, bool first_links, bool staged);
+  // one pair (shared by the fused and staged passes)
+  template <int D> void increment_pair(const ActivePair &p, MCA_NS::PairKinematics &kin);
+  template <int D> void contact_law(double *h, double mu_ab);
+  template <int D>
+  void traction_force(const ActivePair &p, const MCA_NS::PairKinematics &kin, double *F) const;
+  template <int D>
+  void add_strain(const ActivePair &p, const MCA_NS::PairKinematics &kin, double qa, double qb);
+  template <int D> void plastic_correction(const ActivePair &p);
 };
 
 }    // namespace LAMMPS_NS

@@ -1,0 +1,182 @@
+/* ----------------------------------------------------------------------
+   MCA package for LAMMPS: fix mca/plasticity (spec sections 4 and 8).
+   fix ID group mca/plasticity [yield Y] [hardening H] [curve_end flat|extrapolate]
+
+   The fix holds the response curves and the global output; pair mca calls
+   radial_return() inside its compute() (spec section 11: the staged algorithm
+   lives in the pair) and applies the correction factors to its pairs.
+------------------------------------------------------------------------- */
+
+#include "fix_mca_plasticity.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "mca_kernel.h"
+#include "modify.h"
+#include "pair_mca.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace MCA_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixMCAPlasticity::FixMCAPlasticity(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), pair(nullptr), yield_override(-1.0), hardening_override(-1.0),
+    extrapolate(0), nyield(0), nyield_step(-1)
+{
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) error->all(FLERR, "Fix mca/plasticity: keyword {} needs a value", key);
+    const std::string val = arg[iarg + 1];
+    if (key == "yield") {
+      yield_override = utils::numeric(FLERR, val, false, lmp);
+      if (!(yield_override > 0.0) || !std::isfinite(yield_override))
+        error->all(FLERR, "Fix mca/plasticity: yield {} out of range (valid: > 0 Pa)", val);
+    } else if (key == "hardening") {
+      hardening_override = utils::numeric(FLERR, val, false, lmp);
+      if (!(hardening_override >= 0.0) || !std::isfinite(hardening_override))
+        error->all(FLERR, "Fix mca/plasticity: hardening {} out of range (valid: >= 0 Pa)", val);
+    } else if (key == "curve_end") {
+      if (val == "flat")
+        extrapolate = 0;
+      else if (val == "extrapolate")
+        extrapolate = 1;
+      else
+        error->all(FLERR, "Fix mca/plasticity: curve_end {} unknown (valid: flat extrapolate)",
+                   val);
+    } else {
+      error->all(FLERR, "Fix mca/plasticity: unknown keyword {} (valid: yield hardening curve_end)",
+                 key);
+    }
+    iarg += 2;
+  }
+  if (hardening_override >= 0.0 && yield_override < 0.0)
+    error->all(FLERR, "Fix mca/plasticity: keyword hardening needs yield on the same line");
+
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = 1;
+  ecouple_flag = 1;    // plastic work is energy leaving the mechanical system (econserve)
+}
+
+int FixMCAPlasticity::setmask()
+{
+  return 0;    // no integrator hooks: pair mca calls radial_return()
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMCAPlasticity::init()
+{
+  pair = dynamic_cast<PairMCA *>(force->pair_match("^mca", 0));
+  if (!pair) error->all(FLERR, "Fix mca/plasticity requires pair_style mca");
+  if (modify->get_fix_by_style("^mca/plasticity").size() > 1)
+    error->all(FLERR, "Fix mca/plasticity: only one such fix may be defined");
+
+  const int ntypes = atom->ntypes;
+  curve.assign(ntypes + 1, ResponseCurve());
+  plastic.assign(ntypes + 1, 0);
+  threeG.assign(ntypes + 1, 0.0);
+  int nplastic = 0;
+  for (int t = 1; t <= ntypes; t++) {
+    const Material &m = pair->type_material(t);
+    threeG[t] = 3.0 * m.G;
+    if (m.rigid) continue;    // the tool is non-destructive
+    if (yield_override > 0.0)
+      curve[t] = ResponseCurve::bilinear(yield_override, MAX(hardening_override, 0.0));
+    else if (!m.curve.empty())
+      curve[t] = ResponseCurve::table(m.curve, extrapolate);
+    else if (m.yield > 0.0)
+      curve[t] = ResponseCurve::bilinear(m.yield, m.hardening);
+    plastic[t] = curve[t].plastic() ? 1 : 0;
+    nplastic += plastic[t];
+  }
+  if (nplastic == 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix mca/plasticity: no material of any atom type has a response curve "
+                   "(yield/hardening or curve in the material file, or yield on the fix line): "
+                   "all automata stay elastic");
+
+  // automata of plastic materials outside the group stay elastic: say so
+  bigint outside = 0, outside_all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (plastic[atom->type[i]] && !(atom->mask[i] & groupbit)) outside++;
+  MPI_Allreduce(&outside, &outside_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (outside_all > 0 && comm->me == 0)
+    error->warning(FLERR,
+                   "Fix mca/plasticity: {} automata of plastic materials are outside group {}; "
+                   "they stay elastic",
+                   outside_all, group->names[igroup]);
+}
+
+/* ----------------------------------------------------------------------
+   eq. (8): D = dev(trial), sigma_eq = sqrt(3/2 D:D); where sigma_eq > sigma_pl(eps_pl):
+   d eps_pl from sigma_eq - 3G d eps_pl = sigma_pl(eps_pl + d eps_pl) (exact on each linear
+   piece of the curve), M = sigma_pl(eps_pl + d eps_pl) / sigma_eq, the deviator scaled by M;
+   dw = area under the curve over the increment (J/m^3)
+------------------------------------------------------------------------- */
+
+void FixMCAPlasticity::radial_return(int nlocal, double **trial, double *M, double **s)
+{
+  const int *mask = atom->mask, *type = atom->type;
+  nyield = 0;
+  nyield_step = update->ntimestep;
+  for (int i = 0; i < nlocal; i++) {
+    M[i] = 1.0;
+    s[i][PairMCA::S_DW] = 0.0;
+    const int t = type[i];
+    if (!plastic[t] || !(mask[i] & groupbit)) continue;
+    double *st = trial[i];
+    const double seq = von_mises(st);
+    const double epl = s[i][PairMCA::S_EPL];
+    const ResponseCurve &c = curve[t];
+    if (!(seq > c.stress(epl))) continue;
+    const double depl = c.plastic_increment(seq, epl, threeG[t]);
+    const double m = c.stress(epl + depl) / seq;
+    const double sm = tensor_mean(st);
+    for (int k = 0; k < 3; k++) st[k] = (st[k] - sm) * m + sm;
+    for (int k = 3; k < 6; k++) st[k] *= m;
+    M[i] = m;
+    const double dw = c.work(epl, epl + depl);
+    s[i][PairMCA::S_EPL] = epl + depl;
+    s[i][PairMCA::S_DW] = dw;
+    s[i][PairMCA::S_WPL] += dw;
+    nyield++;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   total plastic work sum_i Omega_i w_pl,i (J); also the coupling energy (ecouple)
+------------------------------------------------------------------------- */
+
+double FixMCAPlasticity::compute_scalar()
+{
+  double w = 0.0, wall = 0.0;
+  double **s = pair ? pair->store() : nullptr;
+  if (s)
+    for (int i = 0; i < atom->nlocal; i++) w += pair->cell_volume(i) * s[i][PairMCA::S_WPL];
+  MPI_Allreduce(&w, &wall, 1, MPI_DOUBLE, MPI_SUM, world);
+  return wall;
+}
+
+double FixMCAPlasticity::compute_vector(int n)
+{
+  if (n == 0) return compute_scalar();
+  const double mine = (nyield_step == update->ntimestep) ? nyield : 0.0;
+  double all = 0.0;
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
