@@ -342,5 +342,5 @@ TEST(Plasticity, energy_balance)
               "PE %.4g; largest |d econserve| %.3g J = %.2f%% of the plastic work\n",
               k0, wpl, 100 * wpl / k0, sim.eval("ke"), sim.eval("pe"), worst, 100 * worst / wpl);
   EXPECT_GT(wpl, 0.2 * k0);
-  EXPECT_LT(worst, 0.025 * wpl);
+  EXPECT_LT(worst, 0.02 * wpl);
 }

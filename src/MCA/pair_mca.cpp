@@ -520,28 +520,28 @@ void PairMCA::compute(int eflag, int vflag)
   if (first_links) natoms_linked = atom->natoms;
   // staged step (spec section 3) when plasticity corrects the trial state; else fused
   const bool staged = update_state && fix_plastic;
-  if (domain->dimension == 2) {
-    kinematic_pass<2>(update_state);
-    links_made = 1;
-    if (staged) {
-      increment_pass<2>();
-      atom_stage();
-      force_pass<2, true>(update_state);
-    } else {
-      force_pass<2, false>(update_state);
-    }
-  } else {
-    kinematic_pass<3>(update_state);
-    links_made = 1;
-    if (staged) {
-      increment_pass<3>();
-      atom_stage();
-      force_pass<3, true>(update_state);
-    } else {
-      force_pass<3, false>(update_state);
-    }
-  }
+  if (domain->dimension == 2)
+    step<2>(update_state, staged);
+  else
+    step<3>(update_state, staged);
   finish_atoms(update_state, first_links, staged);
+}
+
+/* ----------------------------------------------------------------------
+   the passes of one step in dimension D (spec section 3)
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::step(bool update_state, bool staged)
+{
+  kinematic_pass<D>(update_state);
+  links_made = 1;
+  if (staged) {
+    increment_pass<D>();
+    atom_stage();
+    force_pass<D, true>(update_state);
+  } else {
+    force_pass<D, false>(update_state);
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -133,6 +133,7 @@ class PairMCA : public Pair {
   void detect_packing();
   void set_masses();
   void set_type_parameters();
+  template <int D> void step(bool update_state, bool staged);
   template <int D> void kinematic_pass(bool update_state);
   template <int D> void increment_pass();
   void atom_stage();
