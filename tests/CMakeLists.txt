@@ -16,7 +16,7 @@ function(mca_test_executable name)
 endfunction()
 
 mca_test_executable(test_mca test_elastic.cpp test_contact.cpp test_conservation.cpp
-  test_errors.cpp test_material.cpp test_plasticity.cpp)
+  test_errors.cpp test_material.cpp test_plasticity.cpp test_bond.cpp)
 mca_test_executable(test_parallel test_parallel.cpp)
 mca_test_executable(test_force_styles test_force_styles.cpp)
 

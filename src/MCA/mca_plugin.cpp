@@ -6,6 +6,7 @@
 #include "version.h"
 
 #include "compute_mca_atom.h"
+#include "fix_mca_bond.h"
 #include "fix_mca_plasticity.h"
 #include "pair_mca.h"
 
@@ -24,6 +25,11 @@ static Compute *compute_mca_atom_creator(LAMMPS *lmp, int argc, char **argv)
 static Fix *fix_mca_plasticity_creator(LAMMPS *lmp, int argc, char **argv)
 {
   return new FixMCAPlasticity(lmp, argc, argv);
+}
+
+static Fix *fix_mca_bond_creator(LAMMPS *lmp, int argc, char **argv)
+{
+  return new FixMCABond(lmp, argc, argv);
 }
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
@@ -50,5 +56,11 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
   plugin.name = "mca/plasticity";
   plugin.info = "MCA von Mises plasticity (Wilkins radial return)";
   plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_mca_plasticity_creator;
+  (*register_plugin)(&plugin, lmp);
+
+  plugin.style = "fix";
+  plugin.name = "mca/bond";
+  plugin.info = "MCA fracture and bonding of pairs";
+  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_mca_bond_creator;
   (*register_plugin)(&plugin, lmp);
 }

@@ -21,6 +21,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_dummy.h"
+#include "fix_mca_bond.h"
 #include "fix_mca_plasticity.h"
 #include "fix_neigh_history.h"
 #include "fix_store_atom.h"
@@ -57,7 +58,7 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;
   beyond_contact = 1;    // keep the history of stretched links across rebuilds
-  comm_forward = 2;
+  comm_forward = 10;    // with fix mca/bond: M, mean stress, tensor, d eps_eq, dw
   comm_reverse = 15;
 
   packing = Packing::AUTO;
@@ -79,8 +80,11 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   nmax = 0;
   de = stress = counts = nullptr;
   dtheta = theta = invvol = Mfac = smean = nullptr;
+  tens = nullptr;
+  depsv = dwv = nullptr;
   rev_de = 0;
   fix_plastic = nullptr;
+  fix_bond = nullptr;
   comm_stage = REV_DTHETA;
 
   fix_history = nullptr;
@@ -129,6 +133,9 @@ void PairMCA::destroy_scratch()
   memory->destroy(invvol);
   memory->destroy(Mfac);
   memory->destroy(smean);
+  memory->destroy(tens);
+  memory->destroy(depsv);
+  memory->destroy(dwv);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -345,6 +352,8 @@ void PairMCA::init_style()
   const auto plastic_fixes = modify->get_fix_by_style("^mca/plasticity");
   fix_plastic = plastic_fixes.empty() ? nullptr
                                       : dynamic_cast<FixMCAPlasticity *>(plastic_fixes[0]);
+  const auto bond_fixes = modify->get_fix_by_style("^mca/bond");
+  fix_bond = bond_fixes.empty() ? nullptr : dynamic_cast<FixMCABond *>(bond_fixes[0]);
 
   if (packing != Packing::AUTO) {
     set_cell(packing);
@@ -496,6 +505,9 @@ void PairMCA::grow_scratch()
   memory->create(invvol, nmax, "pair:mca:invvol");
   memory->create(Mfac, nmax, "pair:mca:M");
   memory->create(smean, nmax, "pair:mca:smean");
+  memory->create(tens, nmax, 6, "pair:mca:tens");
+  memory->create(depsv, nmax, "pair:mca:depsv");
+  memory->create(dwv, nmax, "pair:mca:dwv");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -518,13 +530,16 @@ void PairMCA::compute(int eflag, int vflag)
   }
   const bool first_links = !links_made;
   if (first_links) natoms_linked = atom->natoms;
-  // staged step (spec section 3) when plasticity corrects the trial state; else fused
-  const bool staged = update_state && fix_plastic;
+  // staged step (spec section 3) when plasticity corrects the trial state or the bond
+  // kinetics need the automata's tensors of this step; else fused
+  const bool staged = update_state && (fix_plastic || fix_bond);
+  if (staged && fix_bond) fix_bond->begin_step();
   if (domain->dimension == 2)
     step<2>(update_state, staged);
   else
     step<3>(update_state, staged);
   finish_atoms(update_state, first_links, staged);
+  if (staged && fix_bond) fix_bond->end_step();
 }
 
 /* ----------------------------------------------------------------------
@@ -818,6 +833,28 @@ template <int D> inline void PairMCA::plastic_correction(const ActivePair &p)
 }
 
 /* ----------------------------------------------------------------------
+   eqs. (9)-(12), by fix mca/bond: fracture and bonding change k_link. The part that
+   appears starts stress-free: the linked traction when a contact bonds, the contact
+   traction when a full link starts to break.
+------------------------------------------------------------------------- */
+
+template <int D> inline void PairMCA::bond_kinetics(const ActivePair &p, int count)
+{
+  double *h = p.h;
+  const int a = p.a, b = p.b;
+  const double k0 = h[H_KLINK];
+  const double k1 = fix_bond->kinetics(k0, h[H_SIGMA], atom->type[a], atom->type[b], tens[a],
+                                       tens[b], depsv[a], depsv[b], dwv[a], dwv[b], count);
+  if (k1 == k0) return;
+  constexpr int DT = (D == 2) ? 1 : 3;
+  if (k0 == 0.0)
+    for (int d = 0; d < DT; d++) h[H_TAUL + d] = 0.0;
+  if (k0 == 1.0)
+    for (int d = 0; d < DT; d++) h[H_TAUC + d] = 0.0;
+  h[H_KLINK] = k1;
+}
+
+/* ----------------------------------------------------------------------
    staged pass 1 (with plasticity): increments and each automaton's trial tensor (7)
 ------------------------------------------------------------------------- */
 
@@ -869,13 +906,22 @@ void PairMCA::atom_stage()
       stress[i][2] = s[i][S_SIGMA + 2] + lam[type[i]] * dtheta[i];
       stress[i][4] = stress[i][5] = 0.0;
     }
-  fix_plastic->radial_return(nlocal, stress, Mfac, s);
+  if (fix_plastic)
+    fix_plastic->radial_return(nlocal, stress, Mfac, s);
+  else
+    for (int i = 0; i < nlocal; i++) Mfac[i] = 1.0;
   for (int i = 0; i < nlocal; i++) {
     smean[i] = tensor_mean(stress[i]);    // the return keeps the mean
     if (twod) s[i][S_SIGMA + 2] = stress[i][2];
   }
+  if (fix_bond)
+    for (int i = 0; i < nlocal; i++) {
+      for (int k = 0; k < 6; k++) tens[i][k] = stress[i][k];
+      depsv[i] = equivalent_strain(de[i]);
+      dwv[i] = s[i][S_DW];
+    }
   comm_stage = FWD_PLASTIC;
-  comm->forward_comm(this, 2);
+  comm->forward_comm(this, fix_bond ? 10 : 2);
 }
 
 /* ----------------------------------------------------------------------
@@ -909,6 +955,7 @@ template <int D, bool STAGED> void PairMCA::force_pass(bool update_state)
     const PairKinematics &kin = STAGED ? kins[k] : kin_fused;
     if (STAGED) {
       plastic_correction<D>(p);
+      if (fix_bond) bond_kinetics<D>(p, newton_pair || a < nlocal);
     } else if (update_state) {
       increment_pair<D>(p, kin_fused);
     } else {
@@ -1027,8 +1074,14 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
   int m = 0;
   if (comm_stage == FWD_PLASTIC) {
     for (int k = 0; k < n; k++) {
-      buf[m++] = Mfac[list_[k]];
-      buf[m++] = smean[list_[k]];
+      const int i = list_[k];
+      buf[m++] = Mfac[i];
+      buf[m++] = smean[i];
+      if (fix_bond) {
+        for (int c = 0; c < 6; c++) buf[m++] = tens[i][c];
+        buf[m++] = depsv[i];
+        buf[m++] = dwv[i];
+      }
     }
   } else {
     for (int k = 0; k < n; k++) {
@@ -1046,6 +1099,11 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
     for (int i = first; i < first + n; i++) {
       Mfac[i] = buf[m++];
       smean[i] = buf[m++];
+      if (fix_bond) {
+        for (int c = 0; c < 6; c++) tens[i][c] = buf[m++];
+        depsv[i] = buf[m++];
+        dwv[i] = buf[m++];
+      }
     }
   } else {
     for (int i = first; i < first + n; i++) {

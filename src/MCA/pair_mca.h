@@ -73,6 +73,12 @@ class PairMCA : public Pair {
   double cell_volume(int i) const;
   int material_of_type(int t) const { return type2mat[t]; }
   const MCA_NS::Material &type_material(int t) const { return mat[type2mat[t]]; }
+  // interface block of the materials of two types (null if the file has none)
+  const MCA_NS::Interface *type_interface(int i, int j) const
+  {
+    const int k = type2mat[i] * static_cast<int>(mat.size()) + type2mat[j];
+    return has_ifc[k] ? &ifc[k] : nullptr;
+  }
   // the strain-increment tensor (eps_eq) is accumulated only while something uses it
   void request_strain() { strain_wanted = 1; }
 
@@ -102,6 +108,7 @@ class PairMCA : public Pair {
   class FixDummy *fix_dummy;
   class FixStoreAtom *fix_store;
   class FixMCAPlasticity *fix_plastic;    // null without plasticity
+  class FixMCABond *fix_bond;             // null without fracture and bonding
 
   // per-atom scratch (owned + ghost), grown with atom->nmax
   int nmax;
@@ -113,6 +120,9 @@ class PairMCA : public Pair {
   double *invvol;     // 1 / Omega of each automaton
   double *Mfac;       // plastic correction factor sigma_pl / sigma_eq (1 = elastic)
   double *smean;      // trial mean stress of each automaton (plastic correction)
+  double **tens;      // returned trial tensor (fix mca/bond: the pair tensor, eq. 9)
+  double *depsv;      // equivalent strain increment of this step (fix mca/bond)
+  double *dwv;        // plastic work increment of this step (fix mca/bond)
   int comm_stage;
   int rev_de;    // 1 if the final reverse communication carries de
 
@@ -147,6 +157,7 @@ class PairMCA : public Pair {
   template <int D>
   void add_strain(const ActivePair &p, const MCA_NS::PairKinematics &kin, double qa, double qb);
   template <int D> void plastic_correction(const ActivePair &p);
+  template <int D> void bond_kinetics(const ActivePair &p, int count);
 };
 
 }    // namespace LAMMPS_NS

@@ -1,0 +1,107 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS: fix mca/bond, fracture of linked pairs (Drucker-
+   Prager criterion, kinetic debonding) and bonding of compressed contact pairs
+   driven by plastic work (spec section 4, eqs. 9-12).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(mca/bond,FixMCABond);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_MCA_BOND_H
+#define LMP_FIX_MCA_BOND_H
+
+#include "fix.h"
+
+#include <cmath>
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixMCABond : public Fix {
+ public:
+  FixMCABond(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  // per type pair parameters (set by init from the pair's materials and interfaces)
+  struct PairParams {
+    int breakable;        // 1: linked pairs can fracture
+    double A;             // a = sigma_c / sigma_t
+    double sigma_c;       // Pa
+    double inv_eps_max;   // 1 / eps_max
+    int bondable;         // 1: compressed pairs can bond (interface has the bonding keys)
+    double smin, smax;    // Pa, sigma_link_min, sigma_link_max
+    double Wmin, Wmax;    // J/m^3
+  };
+
+  // Called by pair mca in its force pass for one pair (canonical record h): eq. (9)
+  // fracture with the pair tensor (sa + sb)/2 and strain increment (da + db)/2, then
+  // eqs. (10)-(12) bonding with the plastic work increments dwa + dwb. Returns the new k_link.
+  // count: 1 if this rank counts the pair's events (each pair is counted once)
+  inline double kinetics(double klink, double sigma, int ta, int tb, const double *sa,
+                         const double *sb, double da, double db, double dwa, double dwb,
+                         int count);
+  void begin_step();    // before the pair's force pass of a step
+  void end_step();      // after it: sums over ranks, totals
+
+ private:
+  class PairMCA *pair;
+  int ntypes;
+  std::vector<PairParams> params;    // (ntypes + 1)^2
+  int nbroken, nformed;                 // this rank, this step
+  double broken_total, formed_total;    // all ranks, cumulative (restart)
+  double broken_step, formed_step;      // all ranks, last step
+};
+
+/* ---------------------------------------------------------------------- */
+
+inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, const double *sa,
+                                   const double *sb, double da, double db, double dwa, double dwb,
+                                   int count)
+{
+  const PairParams &p = params[ta * (ntypes + 1) + tb];
+  if (klink > 0.0 && p.breakable) {
+    // eq. (9): Drucker-Prager on the pair tensor; kinetic debonding while phi > 0
+    double s[6];
+    for (int k = 0; k < 6; k++) s[k] = 0.5 * (sa[k] + sb[k]);
+    const double m = (s[0] + s[1] + s[2]) / 3.0;
+    const double dxx = s[0] - m, dyy = s[1] - m, dzz = s[2] - m;
+    const double seq = std::sqrt(1.5 * (dxx * dxx + dyy * dyy + dzz * dzz) +
+                                 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+    const double phi = 0.5 * (p.A + 1.0) * seq + 1.5 * (p.A - 1.0) * m - p.sigma_c;
+    if (phi > 0.0) {
+      klink -= 0.5 * (da + db) * p.inv_eps_max;
+      if (klink <= 0.0) {
+        klink = 0.0;
+        nbroken += count;
+      }
+      return klink;
+    }
+  }
+  if (klink < 1.0 && p.bondable && -sigma >= p.smin) {
+    // eqs. (10)-(12): W interpolated between (smin, Wmin) and (smax, Wmax), clamped
+    double W = p.Wmax;
+    if (p.smax > p.smin) {
+      W = p.Wmin + (p.Wmax - p.Wmin) * (-sigma - p.smin) / (p.smax - p.smin);
+      W = (W < p.Wmax) ? p.Wmax : ((W > p.Wmin) ? p.Wmin : W);
+    }
+    const double dk = (dwa + dwb) / W;
+    if (dk > 0.0) {
+      if (klink == 0.0) nformed += count;
+      klink = (klink + dk > 1.0) ? 1.0 : klink + dk;
+    }
+  }
+  return klink;
+}
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
