@@ -2,7 +2,8 @@
 # Throughput of pair_style mca side by side with LAMMPS's own granular styles on the same
 # configuration, 1 and 2 MPI ranks, in one invocation.
 #   bench/run.sh [path/to/lmp]       (default: build/lmp)
-# Styles: mca (elastic), mca_plastic (with fix mca/plasticity, past yield), gran/hooke/history,
+# Styles: mca (elastic), mca_plastic (with fix mca/plasticity, past yield), mca_full (plasticity
+# and fix mca/bond), gran/hooke/history,
 # granular (hooke + linear_history). Prints automaton-steps per second per core for each and
 # the ratios MCA / peer.
 set -euo pipefail
@@ -16,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
 cd "$here"
 declare -A rate
 for np in 1 2; do
-  for style in mca mca_plastic hooke granular; do
+  for style in mca mca_plastic mca_full hooke granular; do
     best=
     for r in $(seq "$repeat"); do
       log="$work/log.$style.$np.$r"
@@ -41,8 +42,11 @@ for np in 1 2; do
   done
 done
 for np in 1 2; do
-  awk -v m="${rate[mca_plastic.$np]}" -v g="${rate[granular.$np]}" -v np=$np \
-    'BEGIN{printf "np=%d  mca_plastic / granular = %.2f\n", np, m/g}'
+  for m in mca_plastic mca_full; do
+    awk -v m="${rate[$m.$np]}" -v g="${rate[granular.$np]}" -v np=$np -v s=$m \
+      'BEGIN{printf "np=%d  %-11s / granular = %.2f\n", np, s, m/g}'
+  done
 done
 awk -v a="${rate[mca.1]}" -v b="${rate[mca.2]}" 'BEGIN{printf "mca 2-rank speedup = %.2f\n", 2*b/a}'
 awk -v a="${rate[mca_plastic.1]}" -v b="${rate[mca_plastic.2]}" 'BEGIN{printf "mca_plastic 2-rank speedup = %.2f\n", 2*b/a}'
+awk -v a="${rate[mca_full.1]}" -v b="${rate[mca_full.2]}" 'BEGIN{printf "mca_full 2-rank speedup = %.2f\n", 2*b/a}'

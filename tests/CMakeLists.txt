@@ -51,11 +51,18 @@ if(MCA_PLAIN_LAMMPS AND MCA_BUILD_PLUGIN)
 endif()
 
 # the examples run as shipped and check themselves
-foreach(_ex elastic plasticity)
+foreach(_ex elastic plasticity fracture bonding)
   add_test(NAME example_${_ex} COMMAND ${CMAKE_COMMAND} -DLMP=$<TARGET_FILE:lmp>
     -DDIR=${PROJECT_SOURCE_DIR}/examples/${_ex} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example_${_ex}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
 endforeach()
+
+# the bonding example's control: elastic pressing welds nothing and carries no tension
+add_test(NAME example_bonding_control COMMAND $<TARGET_FILE:lmp> -in in.weld2d -log none
+  -var press 0.002 -var shear 0.0 -var out ${CMAKE_CURRENT_BINARY_DIR}/weld2d_control.dat
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/examples/bonding)
+set_tests_properties(example_bonding_control PROPERTIES
+  PASS_REGULAR_EXPRESSION "CHECK unwelded 1.00000 no_tension 0.99[0-9]+")
 
 get_property(_tests DIRECTORY PROPERTY TESTS)
 foreach(_t ${_tests})

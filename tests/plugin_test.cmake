@@ -16,6 +16,7 @@ set type 1 diameter 0.001
 pair_style mca
 pair_coeff * * ${REPO}/potentials/duralumin.mca D16T
 fix p all mca/plasticity yield 1.0e6
+fix b all mca/bond
 compute s all mca/atom nlink
 compute n all reduce sum c_s
 fix 1 all nve/sphere
@@ -25,7 +26,7 @@ velocity all set 0.0 v_vy 0.0 units box
 timestep 1.0e-8
 thermo_style custom step pe c_n
 run 20
-print \"LINKS $(c_n) PE $(pe) WPL $(f_p)\"
+print \"LINKS $(c_n) PE $(pe) WPL $(f_p) LINKED $(f_b[5])\"
 ")
 file(WRITE ${WORK}/in.explicit "plugin load ${PLUGIN}\n${_deck}")
 file(WRITE ${WORK}/in.path "${_deck}")
@@ -39,12 +40,15 @@ endif()
 # reference: the same deck on the LAMMPS with MCA compiled in
 execute_process(COMMAND ${REF_LMP} -in in.path -log none WORKING_DIRECTORY ${WORK}
   RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
-if(NOT _rc EQUAL 0 OR NOT _out MATCHES "LINKS ([0-9]+) PE ([-0-9.e+]+) WPL ([-0-9.e+]+)")
+if(NOT _rc EQUAL 0 OR NOT _out MATCHES "LINKS ([0-9]+) PE ([-0-9.e+]+) WPL ([-0-9.e+]+) LINKED ([0-9]+)")
   message(FATAL_ERROR "reference run failed:\n${_out}\n${_err}")
 endif()
 set(_ref "${CMAKE_MATCH_0}")
 if(NOT CMAKE_MATCH_1 GREATER 100 OR NOT CMAKE_MATCH_2 GREATER 0)
   message(FATAL_ERROR "reference run: no links or no elastic energy: ${_ref}")
+endif()
+if(NOT CMAKE_MATCH_4 GREATER 100)
+  message(FATAL_ERROR "reference run: no linked pairs reported by fix mca/bond: ${_ref}")
 endif()
 if(NOT CMAKE_MATCH_3 GREATER 0)
   message(FATAL_ERROR "reference run: no plastic work (fix mca/plasticity): ${_ref}")
@@ -62,7 +66,7 @@ foreach(_mode explicit path)
   if(NOT _rc EQUAL 0)
     message(FATAL_ERROR "plugin (${_mode}) failed:\n${_out}\n${_err}")
   endif()
-  if(NOT _out MATCHES "LINKS ([0-9]+) PE ([-0-9.e+]+) WPL ([-0-9.e+]+)")
+  if(NOT _out MATCHES "LINKS ([0-9]+) PE ([-0-9.e+]+) WPL ([-0-9.e+]+) LINKED ([0-9]+)")
     message(FATAL_ERROR "plugin (${_mode}): no result line:\n${_out}")
   endif()
   # same code, same deck: the same numbers as the compiled-in MCA

@@ -4,8 +4,12 @@
 // interior stress is uniaxial, so the pair law is checked without localisation.
 #include "mca_test.h"
 
+#include "fix_mca_bond.h"
+#include "modify.h"
+
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 using namespace mca_test;
 
@@ -16,43 +20,60 @@ const double NU = 0.33, ST = 2.0e8, SC = 4.0e8, EPS_MAX = 0.001;
 struct Trace {
   double peak = 0.0;              // largest |axial stress| of the interior
   double k_at_peak = 0.0;         // mean link fraction there
+  double onset = 0.0;             // |axial stress| at the last sample before debonding began
   std::vector<double> s, k, e;    // per sample: axial stress, 1 - damage, eps_eq
 };
 
-// affine uniaxial-stress motion of a block along y (2D) or z (3D) at strain rate 'rate'
-// (sign: tension > 0), lateral strain -nu_eff times the axial one; samples every 'every' steps
-Trace affine(Sim &sim, int dim, double rate, int nsteps, int every, bool define = true)
+// Exact affine motion of all automata from their current positions (fix move):
+// x = x0 + (t - t0) L (x0 - c), c the centre of the block, L the velocity gradient (1/s).
+void affine_motion(Sim &sim, int dim, const double L[3][3])
 {
-  const double d = 1.0e-3;
-  const double nu_eff = (dim == 2) ? NU / (1 - NU) : NU;
-  const char *ax = (dim == 2) ? "y" : "z";
   const char *c[3] = {"x", "y", "z"};
-  double cen[3], lo[3], hi[3];
-  for (int k = 0; k < dim; k++) {
-    lo[k] = sim.eval(std::string("bound(all,") + c[k] + "min)");
-    hi[k] = sim.eval(std::string("bound(all,") + c[k] + "max)");
-    cen[k] = 0.5 * (lo[k] + hi[k]);
-  }
+  double cen[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < dim; k++)
+    cen[k] = 0.5 * (sim.eval(std::string("bound(all,") + c[k] + "min)") +
+                    sim.eval(std::string("bound(all,") + c[k] + "max)"));
+  const std::string t0 = num(sim.eval("time"));
   sim.cmd("fix x0 all store/state 0 x y z");
   for (int k = 0; k < 3; k++) {
-    double r = 0.0;
-    if (k < dim) r = (c[k] == std::string(ax)) ? rate : -nu_eff * rate;
-    sim.cmd(std::string("variable d") + c[k] + " atom " + num(r) + "*time*(f_x0[" +
-            std::to_string(k + 1) + "]-" + num(k < dim ? cen[k] : 0.0) + ")\nvariable v" + c[k] +
-            " atom " + num(r) + "*(f_x0[" + std::to_string(k + 1) + "]-" +
-            num(k < dim ? cen[k] : 0.0) + ")");
+    std::string v = "0.0";
+    for (int j = 0; j < dim; j++)
+      if (L[k][j] != 0.0)
+        v += "+" + num(L[k][j]) + "*(f_x0[" + std::to_string(j + 1) + "]-" + num(cen[j]) + ")";
+    sim.cmd(std::string("variable v") + c[k] + " atom " + v + "\nvariable d" + c[k] +
+            " atom (time-" + t0 + ")*v_v" + c[k]);
   }
+  sim.cmd(std::string("fix mv all move variable v_dx v_dy ") + (dim == 2 ? "NULL" : "v_dz") +
+          " v_vx v_vy " + (dim == 2 ? "NULL" : "v_vz"));
+}
+
+void end_motion(Sim &sim) { sim.cmd("unfix mv\nunfix x0"); }
+
+// uniaxial-stress motion along y (2D) or z (3D) at strain rate 'rate' (tension > 0), lateral
+// strain rate 'lateral' times it (0: -nu_eff, the uniaxial stress state); the interior
+// (2.1 d from the surfaces) is sampled every 'every' steps
+Trace affine(Sim &sim, int dim, double rate, int nsteps, int every, bool define = true,
+             double lateral = 0.0)
+{
+  const double d = 1.0e-3;
+  if (lateral == 0.0) lateral = (dim == 2) ? -NU / (1 - NU) : -NU;
+  const int ax = (dim == 2) ? 1 : 2;
+  double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (int k = 0; k < dim; k++) L[k][k] = (k == ax) ? rate : lateral * rate;
   if (define) {
+    const char *c[3] = {"x", "y", "z"};
     std::string rin = "region rin block ";
     for (int k = 0; k < 3; k++)
-      rin += (k < dim) ? num(lo[k] + 2.1 * d) + " " + num(hi[k] - 2.1 * d) + " " : "INF INF ";
-    sim.cmd(rin + "units box\ngroup inner region rin\ncompute s all mca/atom s" +
-            std::string(ax) + ax +
+      rin += (k < dim) ? num(sim.eval(std::string("bound(all,") + c[k] + "min)") + 2.1 * d) +
+              " " + num(sim.eval(std::string("bound(all,") + c[k] + "max)") - 2.1 * d) + " "
+                       : "INF INF ";
+    const std::string axx = std::string(c[ax]) + c[ax];
+    sim.cmd(rin + "units box\ngroup inner region rin\ncompute s all mca/atom s" + axx +
             " damage eps_eq\ncompute si inner reduce ave c_s[1] c_s[2] c_s[3]\n"
             "thermo_style custom step c_si[1] c_si[2]\nthermo 100000");
   }
-  sim.cmd(std::string("fix mv all move variable v_dx v_dy ") + (dim == 2 ? "NULL" : "v_dz") +
-          " v_vx v_vy " + (dim == 2 ? "NULL" : "v_vz") + "\nrun 0");
+  affine_motion(sim, dim, L);
+  sim.cmd("run 0");
   Trace t;
   for (int n = 0; n < nsteps; n += every) {
     sim.cmd("run " + std::to_string(every));
@@ -60,6 +81,7 @@ Trace affine(Sim &sim, int dim, double rate, int nsteps, int every, bool define 
     t.s.push_back(s);
     t.k.push_back(k);
     t.e.push_back(e);
+    if (k == 1.0) t.onset = std::fabs(s);
     if (std::fabs(s) > t.peak) {
       t.peak = std::fabs(s);
       t.k_at_peak = k;
@@ -90,18 +112,27 @@ void check_strength(int dim, double sign)
 {
   Sim sim(MPI_COMM_SELF);
   sim.cmd(block(dim));
-  // failure strain ~ 3e-3-6e-3 at 50/s: ~3000-6000 steps of 2e-8 s
-  const Trace t = affine(sim, dim, sign * 50.0, 8000, 20);
+  // failure strain ~ 3e-3-8e-3 at 50/s (1e-6 per step), then eps_max more to debond fully
+  const Trace t = affine(sim, dim, sign * 50.0, sign > 0 ? 6000 : 12000, 20);
   const double sf = strength(dim, sign > 0);
-  std::printf("[ V5 %dD %s ] peak interior stress %.5g Pa, criterion %.5g Pa (%+.2f%%); k_link "
-              "there %.4f, at the end %.4f\n",
-              dim, sign > 0 ? "tension" : "compression", t.peak, sf, 100 * (t.peak / sf - 1),
-              t.k_at_peak, t.k.back());
-  EXPECT_NEAR(t.peak / sf, 1.0, 0.05);
-  EXPECT_EQ(t.k.back(), 0.0);    // fully debonded
+  std::printf("[ V5 %dD %s ] onset of debonding at %.5g Pa, peak %.5g Pa, criterion %.5g Pa "
+              "(onset %+.2f%%, peak %+.2f%%); k_link at the end %.4f\n",
+              dim, sign > 0 ? "tension" : "compression", t.onset, t.peak, sf,
+              100 * (t.onset / sf - 1), 100 * (t.peak / sf - 1), t.k.back());
+  // the criterion starts debonding at the strength
+  EXPECT_NEAR(t.onset / sf, 1.0, 0.05);
+  EXPECT_GT(sim.eval("f_bond[3]"), 100.0);    // links counted as broken
+  EXPECT_EQ(sim.eval("f_bond[4]"), 0.0);      // nothing bonds (FRAC FRAC has no bonding keys)
   if (sign > 0) {
-    EXPECT_EQ(sim.eval("f_bond[5]"), 0.0);    // no linked pair left in the whole block
-    EXPECT_GT(sim.eval("f_bond[3]"), 100.0);
+    // tension: eps_max is shorter than the failure strain, so the onset is the peak, and
+    // the bar separates: the interior carries no tension at the end
+    EXPECT_NEAR(t.peak / sf, 1.0, 0.05);
+    EXPECT_LT(std::fabs(t.s.back()), 1.0e-6 * ST);
+    EXPECT_LT(t.k.back(), 0.1);
+  } else {
+    // compression: the contact part keeps carrying the load while the links debond
+    EXPECT_LT(t.k.back(), 0.5);
+    EXPECT_GT(t.peak, t.onset);
   }
 }
 
@@ -112,32 +143,36 @@ TEST(Fracture, V5_2d_compression) { check_strength(2, -1); }
 TEST(Fracture, V5_3d_tension) { check_strength(3, +1); }
 TEST(Fracture, V5_3d_compression) { check_strength(3, -1); }
 
-// kinetic debonding: past the criterion k_link falls linearly in eps_eq with slope 1/eps_max
+// kinetic debonding: past the criterion k_link falls linearly in eps_eq with slope 1/eps_max.
+// Unequal biaxial tension (lateral rate half the axial one) stretches every pair direction
+// of the lattice, so all interior pairs debond together and the mean is the per-pair law.
 TEST(Fracture, kinetics_slope)
 {
   Sim sim(MPI_COMM_SELF);
   sim.cmd(block(2));
-  const Trace t = affine(sim, 2, 50.0, 8000, 20);
+  const Trace t = affine(sim, 2, 50.0, 6000, 20, true, 0.5);
   // samples strictly inside the debonding interval: 0.1 < k < 0.9
   double e0 = 0, k0 = 0, e1 = 0, k1 = 0;
-  bool have0 = false;
+  int n_in = 0;
   for (size_t n = 0; n < t.k.size(); n++) {
     if (t.k[n] < 0.9 && t.k[n] > 0.1) {
-      if (!have0) {
+      if (!n_in) {
         e0 = t.e[n];
         k0 = t.k[n];
-        have0 = true;
       }
       e1 = t.e[n];
       k1 = t.k[n];
+      n_in++;
     }
   }
-  ASSERT_TRUE(have0);
+  ASSERT_GE(n_in, 10);
   ASSERT_GT(e1 - e0, 0.0);
   const double slope = -(k1 - k0) / (e1 - e0);
-  std::printf("[ kinetics ] d k_link / d eps_eq = %.5g, 1/eps_max = %.5g (%+.3f%%)\n", slope,
-              1 / EPS_MAX, 100 * (slope * EPS_MAX - 1));
+  std::printf("[ kinetics ] d k_link / d eps_eq = %.5g over %d samples, 1/eps_max = %.5g "
+              "(%+.3f%%); k_link at the end %.4f\n",
+              slope, n_in, 1 / EPS_MAX, 100 * (slope * EPS_MAX - 1), t.k.back());
   EXPECT_NEAR(slope * EPS_MAX, 1.0, 0.01);
+  EXPECT_EQ(t.k.back(), 0.0);
 }
 
 // after the crack: no tension, but compression is carried (contact)
@@ -145,11 +180,11 @@ TEST(Fracture, crack_carries_compression_not_tension)
 {
   Sim sim(MPI_COMM_SELF);
   sim.cmd(block(2));
-  Trace t = affine(sim, 2, 50.0, 8000, 20);
-  ASSERT_EQ(t.k.back(), 0.0);
+  Trace t = affine(sim, 2, 50.0, 6000, 20);
+  ASSERT_LT(t.k.back(), 0.1);    // separated (links along the crack plane may remain)
   const double s_broken = t.s.back();
   // reverse: the same motion back and beyond, into compression
-  sim.cmd("unfix mv\nunfix x0");
+  end_motion(sim);
   const Trace c = affine(sim, 2, -50.0, 16000, 200, false);
   double smin = 0.0;
   for (double s : c.s) smin = std::min(smin, s);
@@ -159,4 +194,167 @@ TEST(Fracture, crack_carries_compression_not_tension)
   EXPECT_LT(std::fabs(s_broken), 1.0e-6 * ST);
   for (double s : c.s) EXPECT_LE(s, 1.0e-6 * ST);    // never tension
   EXPECT_LT(smin, -0.5 * ST);                        // carries compression
+}
+
+// ---------------------------------------------------------------------------------------
+// V7 bonding (spec section 4, eqs. 10-12): two unlinked blocks (types 1 and 2 of material
+// BOND) pressed together (in-plane compression, elastic) and then sheared plastically (pure
+// shear, no spin) bond across the joint line at the rate (dw_a + dw_b) / W; with the
+// pressure above sigma_link_max, W = W_max and k_link = 1 when the two automata have done
+// W_max of plastic work together.
+
+namespace {
+
+const double D = 1.0e-3, W_MAX = 1.2e6;
+
+struct Bonding {
+  double w_at_full = -1.0;    // mean plastic work of the joint automata when k_link reached 1
+  double gain = 0.0;          // linked area gained / (pairs formed x S0) at the end
+  double formed = 0.0;        // pairs formed
+  double ratio = 0.0;         // sigma_yy at the joint / in the bulk, pulled in tension
+  std::vector<double> w, g;   // samples: joint plastic work, gained fraction
+};
+
+// press: in-plane compressive strain (> 0), shear: pure-shear strain after it
+Bonding press_shear_pull(double press, double shear)
+{
+  Sim sim(MPI_COMM_SELF);
+  const double sp = D * std::sqrt(3.0) / 2.0;    // row spacing
+  sim.cmd(hex_block_2d(12, 16, D) + "region up block INF INF " + num(7.5 * sp) +
+          " INF INF INF units box\nset region up type 2\nset type 2 diameter " + num(D) +
+          "\nneighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + repo_dir() +
+          "/tests/data/plastic.mca BOND BOND\nfix p all mca/plasticity\nfix bond all mca/bond\n"
+          "timestep 2.0e-8\n");
+  const double x0 = sim.eval("bound(all,xmin)") + 2.1 * D, x1 = sim.eval("bound(all,xmax)") - 2.1 * D;
+  sim.cmd("region rj block " + num(x0) + " " + num(x1) + " " + num(6.6 * sp) + " " +
+          num(8.4 * sp) + " INF INF units box\ngroup joint region rj\n"
+          "region rb block " + num(x0) + " " + num(x1) + " " + num(2.5 * sp) + " " + num(4.5 * sp) +
+          " INF INF units box\ngroup bulk region rb\n"
+          "compute s all mca/atom syy wpl damage\ncompute sj joint reduce ave c_s[1] c_s[2] c_s[3]\n"
+          "compute sb bulk reduce ave c_s[1] c_s[2]\n"
+          "thermo_style custom step c_sj[1] c_sb[1] f_bond[4] f_bond[6]\nthermo 100000\nrun 0");
+  const double n0 = sim.eval("f_bond[5]"), a0 = sim.eval("f_bond[6]"), s0 = a0 / n0;
+  const double rate = 100.0;    // 1/s, 2e-6 strain per step
+  Bonding out;
+  // stage 1: press (elastic)
+  double L[3][3] = {{-rate, 0, 0}, {0, -rate, 0}, {0, 0, 0}};
+  affine_motion(sim, 2, L);
+  sim.cmd("run " + std::to_string(static_cast<int>(press / (rate * 2.0e-8) + 0.5)));
+  end_motion(sim);
+  EXPECT_EQ(sim.eval("c_sj[2]"), 0.0);    // pressing alone does no plastic work
+  // stage 2: pure shear, sampled
+  double S[3][3] = {{0, 0.5 * rate, 0}, {0.5 * rate, 0, 0}, {0, 0, 0}};
+  affine_motion(sim, 2, S);
+  const int every = 20, nsteps = static_cast<int>(shear / (rate * 2.0e-8) + 0.5);
+  for (int n = 0; n < nsteps; n += every) {
+    sim.cmd("run " + std::to_string(every));
+    out.formed = sim.eval("f_bond[4]");
+    // each joint automaton has 4 linked pairs at the start and 2 across the joint line:
+    // damage = 1 - linked area / initial linked area = -g / 2, g = mean k_link across
+    const double g = -2.0 * sim.eval("c_sj[3]");
+    const double w = sim.eval("c_sj[2]");
+    if (out.w_at_full < 0.0 && g > 1.0 - 1.0e-9 && !out.g.empty())
+      // interpolate the work at which the gain reached 1 between the last two samples
+      out.w_at_full = out.w.back() + (w - out.w.back()) * (1.0 - out.g.back()) / (g - out.g.back());
+    out.w.push_back(w);
+    out.g.push_back(g);
+  }
+  out.gain = (sim.eval("f_bond[6]") - a0) / (out.formed * s0);
+  end_motion(sim);
+  if (getenv("MCA_TRACE"))
+    for (size_t n = 0; n < out.w.size(); n += 10) std::printf("  w %.4g g %.5f\n", out.w[n], out.g[n]);
+  // stage 3: pull apart until the bulk is in tension
+  double T[3][3] = {{rate, 0, 0}, {0, rate, 0}, {0, 0, 0}};
+  affine_motion(sim, 2, T);
+  sim.cmd("run " + std::to_string(static_cast<int>((press + 0.002) / (rate * 2.0e-8))));
+  const double sj = sim.eval("c_sj[1]"), sb = sim.eval("c_sb[1]");
+  out.ratio = sj / sb;
+  EXPECT_GT(sb, 1.0e7);    // the bulk is in tension
+  std::printf("[ V7 press %.2g shear %.2g ] pairs formed %.0f (linked before %.0f), gained "
+              "area / (formed x S0) %.5f, joint work at k_link = 1: %.5g J/m^3 (W_max/2 = %.5g, "
+              "%+.2f%%); pulled: sigma_yy joint %.4g Pa, bulk %.4g Pa (ratio %.4f)\n",
+              press, shear, out.formed, n0, out.gain, out.w_at_full, 0.5 * W_MAX,
+              100 * (out.w_at_full / (0.5 * W_MAX) - 1), sj, sb, out.ratio);
+  return out;
+}
+
+}    // namespace
+
+TEST(Bonding, V7_pressed_and_sheared_plastically_bonds)
+{
+  const Bonding b = press_shear_pull(0.0045, 0.012);
+  EXPECT_GT(b.formed, 15.0);    // the joint line of 12 columns has ~23 crossing pairs
+  EXPECT_NEAR(b.g.back(), 1.0, 1.0e-12);    // the interior of the joint fully linked
+  EXPECT_GT(b.gain, 0.9);    // the whole line (the end pairs see less pressure and work)
+  // k_link = 1 when the two automata of a pair have done W_max together: w = W_max / 2
+  EXPECT_NEAR(b.w_at_full / (0.5 * W_MAX), 1.0, 0.05);
+  // before that, the gained fraction follows 2 w / W_max
+  for (size_t n = 0; n < b.w.size(); n++)
+    if (b.g[n] < 0.95) {
+      EXPECT_NEAR(b.g[n], std::min(1.0, 2.0 * b.w[n] / W_MAX), 0.05);
+    }
+  // the weld carries tension like the bulk
+  EXPECT_NEAR(b.ratio, 1.0, 0.05);
+}
+
+TEST(Bonding, V7_pressed_elastically_stays_unlinked)
+{
+  // shear strain 1e-3: tau ~ 2.7e7 Pa, far below yield
+  const Bonding b = press_shear_pull(0.0045, 0.001);
+  EXPECT_EQ(b.formed, 0.0);
+  EXPECT_LT(b.ratio, 0.8);    // the joint line does not carry the tension of the bulk
+}
+
+TEST(Bonding, V7_below_sigma_link_min_no_bonding)
+{
+  // no pressing: the pure shear alone compresses one pair orientation, but below
+  // sigma_link_min, while it does more plastic work than W_min
+  const Bonding b = press_shear_pull(0.001, 0.025);
+  EXPECT_GT(b.w.back(), 2.4e6);
+  EXPECT_EQ(b.formed, 0.0);
+  EXPECT_LT(b.ratio, 0.8);
+}
+
+// eqs. (9)-(12) on one pair, called directly: the W interpolation between its two end
+// points and its clamps, the sigma_link_min threshold, the cap k_link <= 1, the
+// Drucker-Prager switch and the debonding step, and the event counters.
+TEST(BondKinetics, formulas)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(hex_block_2d(4, 4, D) + "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
+          repo_dir() + "/tests/data/plastic.mca BOND FRAC\nfix p all mca/plasticity\n"
+          "fix bond all mca/bond\ntimestep 1.0e-8\nrun 0");
+  auto *f = dynamic_cast<LAMMPS_NS::FixMCABond *>(sim.lmp->modify->get_fix_by_id("bond"));
+  ASSERT_NE(f, nullptr);
+  const double zero[6] = {0, 0, 0, 0, 0, 0};
+  // type 1 = BOND (smin 4.5e8, smax 5.5e8, W_min 2.4e6, W_max 1.2e6)
+  auto bond = [&](double k, double sigma, double dw) {
+    return f->kinetics(k, sigma, 1, 1, zero, zero, 0.0, 0.0, dw, dw, 1);
+  };
+  EXPECT_DOUBLE_EQ(bond(0.0, -5.0e8, 0.09e6), 0.18e6 / 1.8e6);      // midway: W = 1.8e6
+  EXPECT_DOUBLE_EQ(bond(0.0, -4.5e8, 0.12e6), 0.24e6 / 2.4e6);      // at sigma_link_min: W_min
+  EXPECT_DOUBLE_EQ(bond(0.0, -5.5e8, 0.06e6), 0.12e6 / 1.2e6);      // at sigma_link_max: W_max
+  EXPECT_DOUBLE_EQ(bond(0.0, -9.0e8, 0.06e6), 0.12e6 / 1.2e6);      // beyond: clamped to W_max
+  EXPECT_DOUBLE_EQ(bond(0.3, -4.4999e8, 1.0e9), 0.3);               // below the threshold
+  EXPECT_DOUBLE_EQ(bond(0.3, 1.0e8, 1.0e9), 0.3);                   // in tension
+  EXPECT_DOUBLE_EQ(bond(0.95, -6.0e8, 0.06e6), 1.0);                // capped at 1
+  EXPECT_DOUBLE_EQ(bond(0.5, -6.0e8, 0.0), 0.5);                    // no plastic work
+  EXPECT_DOUBLE_EQ(bond(1.0, -6.0e8, 1.0e6), 1.0);                  // BOND has no strengths
+  // type 2 = FRAC (sigma_t 2e8, sigma_c 4e8, eps_max 1e-3): uniaxial tension s_yy
+  auto frac = [&](double k, double sigma, double syy, double de) {
+    const double t[6] = {0, syy, 0, 0, 0, 0};
+    return f->kinetics(k, sigma, 2, 2, t, t, de, de, 0.0, 0.0, 1);
+  };
+  EXPECT_DOUBLE_EQ(frac(1.0, 1.0e8, 1.99e8, 1.0e-5), 1.0);            // below sigma_t
+  EXPECT_DOUBLE_EQ(frac(1.0, 1.0e8, 2.01e8, 1.0e-5), 1.0 - 1.0e-2);   // dk = -de / eps_max
+  // stretched pair: the ligament stress is the tensor / k_link (0.5 x 2.1e8 = 1.05e8 < sigma_t
+  // nominal, 2.1e8 on the ligament)
+  EXPECT_DOUBLE_EQ(frac(0.5, 1.0e8, 1.05e8, 1.0e-5), 0.5 - 1.0e-2);
+  // compressed pair: nominal tensor (the contact part shares the load): uniaxial sigma_c
+  EXPECT_DOUBLE_EQ(frac(0.5, -1.0e8, -3.99e8, 1.0e-5), 0.5);
+  EXPECT_DOUBLE_EQ(frac(0.5, -1.0e8, -4.01e8, 1.0e-5), 0.5 - 1.0e-2);
+  EXPECT_DOUBLE_EQ(frac(0.005, 1.0e8, 1.0e7, 1.0e-5), 0.0);           // broken, not negative
+  // a FRAC-BOND pair (no interface block): breakable by FRAC's strengths, not bondable
+  const double t[6] = {0, 2.01e8, 0, 0, 0, 0};
+  EXPECT_DOUBLE_EQ(f->kinetics(1.0, 1.0e8, 1, 2, t, t, 1.0e-5, 1.0e-5, 0, 0, 1), 0.99);
 }

@@ -232,3 +232,44 @@ TEST(BadInput, fix_mca_plasticity_group_warning)
   EXPECT_NE(text.find("automata of plastic materials are outside group half; they stay elastic"),
             std::string::npos);
 }
+
+// fix mca/bond: the fix without the pair, its arguments, two fixes, and the material-file
+// values it uses (issue 5, "Bad input"): each error names the material or pair and the key
+TEST(BadInput, fix_mca_bond)
+{
+  const std::string plastic = repo_dir() + "/tests/data/plastic.mca";
+  const std::string pair = "pair_style mca\npair_coeff * * " + plastic + " FRAC FRAC\n";
+  EXPECT_ERROR(good_block + "pair_style zero 0.001\npair_coeff * *\nfix b all mca/bond\n" + run_deck,
+               "Fix mca/bond requires pair_style mca");
+  EXPECT_ERROR(good_block + pair + "fix b all mca/bond strength 1\n", "Fix mca/bond",
+               "unknown keyword strength");
+  EXPECT_ERROR(good_block + pair + "group half id 1:10\nfix b half mca/bond\n", "Fix mca/bond",
+               "group must be all");
+  EXPECT_ERROR(good_block + pair + "fix b all mca/bond\nfix c all mca/bond\n" + run_deck,
+               "Fix mca/bond", "only one such fix");
+  const std::string head = "# DATE: 2026-12-13 UNITS: si\nmaterial X\n E 7e10\n nu 0.3\n density 2700\n";
+  const struct {
+    const char *name, *text, *want1, *want2;
+  } cases[] = {
+      {"bad_st.mca", " sigma_t 0\n sigma_c 4e8\n eps_max 0.1\nend\n", "sigma_t = 0",
+       "valid: sigma_t > 0 Pa"},
+      {"bad_sc.mca", " sigma_t 2e8\n sigma_c -4e8\n eps_max 0.1\nend\n", "sigma_c = -400000000",
+       "valid: sigma_c > 0 Pa"},
+      {"bad_em.mca", " sigma_t 2e8\n sigma_c 4e8\n eps_max 0\nend\n", "eps_max = 0",
+       "valid: eps_max > 0"},
+      {"bad_some.mca", " sigma_t 2e8\nend\n", "material X", "all of sigma_t, sigma_c, eps_max"},
+      {"bad_smin.mca",
+       "end\ninterface X X\n sigma_link_min 6e8\n sigma_link_max 1.5e8\n W_min 3e7\n W_max 3e6\nend\n",
+       "interface X X", "sigma_link_max = 150000000 must be >= sigma_link_min = 600000000"},
+      {"bad_w.mca",
+       "end\ninterface X X\n sigma_link_min 1.5e8\n sigma_link_max 6e8\n W_min 3e6\n W_max 3e7\nend\n",
+       "interface X X", "W_max = 30000000 must be <= W_min = 3000000"},
+      {"bad_w0.mca",
+       "end\ninterface X X\n sigma_link_min 1.5e8\n sigma_link_max 6e8\n W_min 0\n W_max 0\nend\n",
+       "interface X X", "valid: > 0 J/m^3"},
+  };
+  for (const auto &c : cases) {
+    const std::string f = write_file(c.name, head + c.text);
+    EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + f + " X X\n", c.want1, c.want2);
+  }
+}

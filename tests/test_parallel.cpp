@@ -13,8 +13,9 @@ namespace {
 const double D = 1.0e-3;
 
 // plastic: the same collision ten times harder between automata that yield (fix
-// mca/plasticity), so the plastic state is compared too
-std::string deck(int dim, bool newton, bool plastic = false)
+// mca/plasticity), so the plastic state is compared too; bond: and whose links break and
+// whose contacts bond (fix mca/bond), so link counts are compared too
+std::string deck(int dim, bool newton, bool plastic = false, bool bond = false)
 {
   std::string s = "newton " + std::string(newton ? "on" : "off") + "\n";
   if (dim == 2) {
@@ -29,11 +30,13 @@ std::string deck(int dim, bool newton, bool plastic = false)
   s += "set region rup type 2\n"
        "neighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
        "pair_style mca\npair_coeff * * " + repo_dir() +
-      (plastic ? "/tests/data/plastic.mca BILIN BILIN\nfix pl all mca/plasticity\n"
-               : "/tests/data/elastic.mca NU33 NU33\n") +
+      (bond      ? "/tests/data/plastic.mca WELD WELD\nfix pl all mca/plasticity\nfix bd all mca/bond\n"
+       : plastic ? "/tests/data/plastic.mca BILIN BILIN\nfix pl all mca/plasticity\n"
+                 : "/tests/data/elastic.mca NU33 NU33\n") +
        "fix 1 all nve/sphere\ntimestep 1.0e-8\n"
-       "variable vx atom 1000.0+0.4*sin(id*0.7)\n"
-       "variable vy atom " + std::string(plastic ? "-40.0" : "-0.5") +
+       "variable vx atom 1000.0+0.4*sin(id*0.7)" +
+      std::string(bond ? "+2.0e4*(y-${ymid})" : "") + "\n"
+       "variable vy atom " + std::string(bond ? "-80.0" : plastic ? "-40.0" : "-0.5") +
       "*(y-${ymid})/abs(y-${ymid}+1e-9)+0.3*cos(id*1.3)\n"
        "variable vz atom " + std::string(dim == 2 ? "0.0" : "0.3*sin(id*2.1)") + "\n"
        "velocity all set v_vx v_vy " + std::string(dim == 2 ? "NULL" : "v_vz") + " units box\n"
@@ -46,11 +49,15 @@ std::string deck(int dim, bool newton, bool plastic = false)
 
 struct State {
   std::vector<double> x, v, s, e;    // e: eps_pl, w_pl
+  std::vector<double> links;         // fix mca/bond: broken, formed in total, linked now
 };
 
 State snapshot(Sim &sim)
 {
-  return {sim.gather("x", 3), sim.gather("v", 3), sim.gather("c_s", 6), sim.gather("c_e", 2)};
+  State st{sim.gather("x", 3), sim.gather("v", 3), sim.gather("c_s", 6), sim.gather("c_e", 2), {}};
+  if (sim.eval("is_defined(fix,bd)") != 0.0)
+    st.links = {sim.eval("f_bd[3]"), sim.eval("f_bd[4]"), sim.eval("f_bd[5]")};
+  return st;
 }
 
 // run fn on a communicator of the first n world ranks; returns true on ranks that took part
@@ -106,24 +113,31 @@ void expect_same(const State &ref, const State &got, const std::string &what)
   EXPECT_LT(d.s, 1.0e-8) << what;
   EXPECT_LT(d.e, 1.0e-8) << what;
   EXPECT_EQ(d.counts, 0) << what;
+  // link counts (integers): exact
+  ASSERT_EQ(ref.links.size(), got.links.size()) << what;
+  for (size_t k = 0; k < ref.links.size(); k++) EXPECT_EQ(ref.links[k], got.links[k]) << what;
+  if (!ref.links.empty())
+    std::printf("[ %s ] links broken %.0f, formed %.0f, linked now %.0f (reference %.0f %.0f %.0f)\n",
+                what.c_str(), got.links[0], got.links[1], got.links[2], ref.links[0],
+                ref.links[1], ref.links[2]);
 }
 
 const int NSTEPS = 300;
 
 }    // namespace
 
-// parameter: dimension (2, 3), plus 10 for the plastic deck
+// parameter: dimension (2, 3), plus 10 for the plastic deck, plus 20 for plastic + bonds
 class Parallel : public ::testing::TestWithParam<int> {};
 
 TEST_P(Parallel, V9_rank_count_and_newton_invariance)
 {
   const int dim = GetParam() % 10;
-  const bool plastic = GetParam() > 10;
+  const bool plastic = GetParam() > 10, bond = GetParam() > 20;
   // snapshots while the two halves are in contact (step 100) and after the rebound (300)
   State ref[2];
   on_ranks(1, [&](MPI_Comm comm) {
     Sim sim(comm);
-    sim.cmd(deck(dim, true, plastic) + "run 100");
+    sim.cmd(deck(dim, true, plastic, bond) + "run 100");
     ref[0] = snapshot(sim);
     sim.cmd("run " + std::to_string(NSTEPS - 100));
     ref[1] = snapshot(sim);
@@ -133,13 +147,18 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
       nl += ref[0].s[k + 4];
       nc += ref[0].s[k + 5];
     }
-    EXPECT_GT(nc, 10.0);
+    EXPECT_GT(nc + (bond ? ref[0].links[1] : 0.0), 10.0);    // contacts (or bonded ones)
     EXPECT_GT(nl, 100.0);
     if (plastic) {    // and plasticity
       double epl = 0;
       for (size_t k = 0; k < ref[1].e.size(); k += 2) epl = std::max(epl, ref[1].e[k]);
       std::printf("[ %dD plastic ] largest eps_pl %.3e\n", dim, epl);
       EXPECT_GT(epl, 1.0e-4);
+    }
+    if (bond) {    // and links that break and form
+      std::printf("[ %dD bonds ] broken %.0f, formed %.0f\n", dim, ref[1].links[0], ref[1].links[1]);
+      EXPECT_GT(ref[1].links[0], 0.0);
+      EXPECT_GT(ref[1].links[1], 0.0);
     }
   });
   for (int n : {1, 2, 4}) {
@@ -149,14 +168,14 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
       State got[2];
       on_ranks(n, [&](MPI_Comm comm) {
         Sim sim(comm);
-        sim.cmd(deck(dim, newton, plastic) + "run 100");
+        sim.cmd(deck(dim, newton, plastic, bond) + "run 100");
         got[0] = snapshot(sim);
         sim.cmd("run " + std::to_string(NSTEPS - 100));
         got[1] = snapshot(sim);
       });
       if (world_rank() == 0)
         for (int k = 0; k < 2; k++)
-          expect_same(ref[k], got[k], std::to_string(dim) + (plastic ? "D plastic" : "D") + " np " + std::to_string(n) + " newton " +
+          expect_same(ref[k], got[k], std::to_string(dim) + (bond ? "D bonds" : plastic ? "D plastic" : "D") + " np " + std::to_string(n) + " newton " +
                                           (newton ? "on" : "off") + (k ? " step 300" : " step 100"));
     }
   }
@@ -165,14 +184,14 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
 TEST_P(Parallel, V10_restart_equals_continuous_run)
 {
   const int dim = GetParam() % 10;
-  const bool plastic = GetParam() > 10;
+  const bool plastic = GetParam() > 10, bond = GetParam() > 20;
   const int n = world_size();
   const std::string file = std::string(MCA_BINARY_DIR) + "/v10_" + std::to_string(GetParam()) + "d_np" +
       std::to_string(n) + ".restart";
   State cont, restarted;
   on_ranks(n, [&](MPI_Comm comm) {
     Sim sim(comm);
-    sim.cmd(deck(dim, true, plastic) + "run " + std::to_string(NSTEPS / 2) + "\nwrite_restart " + file +
+    sim.cmd(deck(dim, true, plastic, bond) + "run " + std::to_string(NSTEPS / 2) + "\nwrite_restart " + file +
             "\nrun " + std::to_string(NSTEPS / 2));
     cont = snapshot(sim);
   });
@@ -181,11 +200,12 @@ TEST_P(Parallel, V10_restart_equals_continuous_run)
     sim.cmd("read_restart " + file + "\nneighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
             "fix 1 all nve/sphere\ncompute s all mca/atom sxx syy szz sxy nlink ncontact\n"
             "compute e all mca/atom epl wpl\n" + std::string(plastic ? "fix pl all mca/plasticity\n" : "") +
+            std::string(bond ? "fix bd all mca/bond\n" : "") +
             std::string(dim == 2 ? "fix 2 all enforce2d\n" : "") + "run " + std::to_string(NSTEPS / 2));
     restarted = snapshot(sim);
   });
   if (world_rank() == 0)
-    expect_same(cont, restarted, std::to_string(dim) + (plastic ? "D plastic" : "D") + " restart np " + std::to_string(n));
+    expect_same(cont, restarted, std::to_string(dim) + (bond ? "D bonds" : plastic ? "D plastic" : "D") + " restart np " + std::to_string(n));
 }
 
-INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13));
+INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13, 22, 23));

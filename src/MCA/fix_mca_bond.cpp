@@ -32,8 +32,9 @@ FixMCABond::FixMCABond(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg > 3) error->all(FLERR, "Fix mca/bond: unknown keyword {} (this fix takes none)", arg[3]);
   if (strcmp(arg[1], "all") != 0)
-    error->all(FLERR, "Fix mca/bond: the group must be all (links between groups are pairs "
-                      "of the pair style; use the material file to make pairs unbreakable)");
+    error->all(FLERR,
+               "Fix mca/bond: the group must be all (links between groups are pairs "
+               "of the pair style; use the material file to make pairs unbreakable)");
   vector_flag = 1;
   size_vector = 6;
   global_freq = 1;
@@ -72,9 +73,9 @@ void FixMCABond::init()
         if (m->rigid || !(m->sigma_t > 0.0)) continue;
         if (!weak || m->sigma_t < weak->sigma_t) weak = m;
       }
-      // a pair with an unbreakable (no strengths) non-rigid material stays unbreakable
-      const bool unbreakable = (!mi.rigid && !(mi.sigma_t > 0.0)) || (!mj.rigid && !(mj.sigma_t > 0.0));
-      if (weak && !unbreakable) {
+      // the link is as strong as its weaker material (a material without strengths is
+      // unbreakable, so a pair of two such materials is too)
+      if (weak) {
         p.breakable = 1;
         p.A = weak->sigma_c / weak->sigma_t;
         p.sigma_c = weak->sigma_c;

@@ -32,13 +32,13 @@ class FixMCABond : public Fix {
 
   // per type pair parameters (set by init from the pair's materials and interfaces)
   struct PairParams {
-    int breakable;        // 1: linked pairs can fracture
-    double A;             // a = sigma_c / sigma_t
-    double sigma_c;       // Pa
-    double inv_eps_max;   // 1 / eps_max
-    int bondable;         // 1: compressed pairs can bond (interface has the bonding keys)
-    double smin, smax;    // Pa, sigma_link_min, sigma_link_max
-    double Wmin, Wmax;    // J/m^3
+    int breakable;         // 1: linked pairs can fracture
+    double A;              // a = sigma_c / sigma_t
+    double sigma_c;        // Pa
+    double inv_eps_max;    // 1 / eps_max
+    int bondable;          // 1: compressed pairs can bond (interface has the bonding keys)
+    double smin, smax;     // Pa, sigma_link_min, sigma_link_max
+    double Wmin, Wmax;     // J/m^3
   };
 
   // Called by pair mca in its force pass for one pair (canonical record h): eq. (9)
@@ -46,15 +46,14 @@ class FixMCABond : public Fix {
   // eqs. (10)-(12) bonding with the plastic work increments dwa + dwb. Returns the new k_link.
   // count: 1 if this rank counts the pair's events (each pair is counted once)
   inline double kinetics(double klink, double sigma, int ta, int tb, const double *sa,
-                         const double *sb, double da, double db, double dwa, double dwb,
-                         int count);
+                         const double *sb, double da, double db, double dwa, double dwb, int count);
   void begin_step();    // before the pair's force pass of a step
   void end_step();      // after it: sums over ranks, totals
 
  private:
   class PairMCA *pair;
   int ntypes;
-  std::vector<PairParams> params;    // (ntypes + 1)^2
+  std::vector<PairParams> params;       // (ntypes + 1)^2
   int nbroken, nformed;                 // this rank, this step
   double broken_total, formed_total;    // all ranks, cumulative (restart)
   double broken_step, formed_step;      // all ranks, last step
@@ -68,9 +67,13 @@ inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, c
 {
   const PairParams &p = params[ta * (ntypes + 1) + tb];
   if (klink > 0.0 && p.breakable) {
-    // eq. (9): Drucker-Prager on the pair tensor; kinetic debonding while phi > 0
+    // eq. (9): Drucker-Prager on the pair tensor; kinetic debonding while phi > 0.
+    // A stretched pair (sigma > 0) carries its load on the ligament S0 k_link alone (the
+    // contact part takes no tension): the criterion sees the ligament stress, the pair
+    // tensor / k_link. A compressed pair shares the load with its contact part: nominal.
+    const double scale = (sigma > 0.0) ? 0.5 / klink : 0.5;
     double s[6];
-    for (int k = 0; k < 6; k++) s[k] = 0.5 * (sa[k] + sb[k]);
+    for (int k = 0; k < 6; k++) s[k] = scale * (sa[k] + sb[k]);
     const double m = (s[0] + s[1] + s[2]) / 3.0;
     const double dxx = s[0] - m, dyy = s[1] - m, dzz = s[2] - m;
     const double seq = std::sqrt(1.5 * (dxx * dxx + dyy * dyy + dzz * dzz) +

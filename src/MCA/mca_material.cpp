@@ -163,10 +163,19 @@ void MaterialFile::parse(const std::string &text, const std::string &filename)
         mat.hardening = number(val, where, key, error);
       } else if (key == "sigma_t") {
         mat.sigma_t = number(val, where, key, error);
+        if (!(mat.sigma_t > 0.0))
+          error->all(FLERR, "{}: sigma_t = {} out of range (valid: sigma_t > 0 Pa)", where,
+                     mat.sigma_t);
       } else if (key == "sigma_c") {
         mat.sigma_c = number(val, where, key, error);
+        if (!(mat.sigma_c > 0.0))
+          error->all(FLERR, "{}: sigma_c = {} out of range (valid: sigma_c > 0 Pa)", where,
+                     mat.sigma_c);
       } else if (key == "eps_max") {
         mat.eps_max = number(val, where, key, error);
+        if (!(mat.eps_max > 0.0))
+          error->all(FLERR, "{}: eps_max = {} out of range (valid: eps_max > 0)", where,
+                     mat.eps_max);
       } else if (key == "rigid") {
         mat.rigid = yesno(val, where, key, error);
       } else {

@@ -58,7 +58,7 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;
   beyond_contact = 1;    // keep the history of stretched links across rebuilds
-  comm_forward = 10;    // with fix mca/bond: M, mean stress, tensor, d eps_eq, dw
+  comm_forward = 10;     // with fix mca/bond: M, mean stress, tensor, d eps_eq, dw
   comm_reverse = 15;
 
   packing = Packing::AUTO;
