@@ -17,6 +17,7 @@ endfunction()
 
 mca_test_executable(test_mca test_elastic.cpp test_contact.cpp test_conservation.cpp
   test_errors.cpp test_material.cpp test_plasticity.cpp test_bond.cpp)
+mca_test_executable(test_tool test_tool.cpp)
 mca_test_executable(test_parallel test_parallel.cpp)
 mca_test_executable(test_force_styles test_force_styles.cpp)
 
@@ -27,6 +28,7 @@ set(MCA_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   OMP_NUM_THREADS=1 LAMMPS_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials)
 
 add_test(NAME mca_unit COMMAND test_mca)
+add_test(NAME mca_tool COMMAND test_tool)
 add_test(NAME mca_parallel_np1 COMMAND test_parallel)
 add_test(NAME mca_parallel_np2 COMMAND ${MPI_RUN} -np 2 $<TARGET_FILE:test_parallel>)
 add_test(NAME mca_parallel_np4 COMMAND ${MPI_RUN} -np 4 $<TARGET_FILE:test_parallel>)
@@ -56,6 +58,11 @@ foreach(_ex elastic plasticity fracture bonding)
     -DDIR=${PROJECT_SOURCE_DIR}/examples/${_ex} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example_${_ex}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/example_test.cmake)
 endforeach()
+
+# the quick FSW deck: runs as shipped, RESULT lines against stored references
+add_test(NAME example_fsw_quick COMMAND ${CMAKE_COMMAND} -DLMP=$<TARGET_FILE:lmp>
+  -DREPO=${PROJECT_SOURCE_DIR} -DREF=${CMAKE_CURRENT_SOURCE_DIR}/data/fsw_quick_ref.txt
+  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example_fsw_quick -P ${CMAKE_CURRENT_SOURCE_DIR}/fsw_quick_test.cmake)
 
 # the bonding example's control: elastic pressing welds nothing and carries no tension
 add_test(NAME example_bonding_control COMMAND $<TARGET_FILE:lmp> -in in.weld2d -log none

@@ -209,3 +209,50 @@ TEST_P(Parallel, V10_restart_equals_continuous_run)
 }
 
 INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13, 22, 23));
+
+// the quick FSW deck (examples/fsw/in.fsw), shortened: stages 1-2 of 1 and 0.5 wave
+// transits and a 0.1 mm weld; 1, 2 and 4 ranks (newton on) give the same link counts and
+// positions within round-off (the tool spans ranks)
+TEST(ParallelFSW, quick_deck_link_counts_and_positions)
+{
+  const std::string work = std::string(MCA_BINARY_DIR) + "/fsw_parallel";
+  auto run = [&](int n, State &st, double *links) {
+    on_ranks(n, [&](MPI_Comm comm) {
+      Sim sim(comm);
+      sim.cmd("shell mkdir -p " + work + "/np" + std::to_string(n) + "\n"
+              "variable quick index 1\nvariable t1 index 1\nvariable t2 index 0.5\n"
+              "variable travel index 0.1e-3\nvariable out index " + work + "/np" + std::to_string(n) +
+              "\nvariable pot index " + repo_dir() + "/potentials/duralumin.mca\n"
+              "include " + repo_dir() + "/examples/fsw/in.fsw");
+      st.x = sim.gather("x", 3);
+      st.v = sim.gather("v", 3);
+      links[0] = sim.eval("f_bond[3]");
+      links[1] = sim.eval("f_bond[4]");
+      links[2] = sim.eval("f_bond[5]");
+      links[3] = sim.eval("f_tool[1]");
+    });
+  };
+  State ref;
+  double lref[4];
+  run(1, ref, lref);
+  if (world_rank() == 0) {
+    std::printf("[ FSW np 1 ] links broken %.0f, formed %.0f, linked %.0f, tool Fx %.6g N\n",
+                lref[0], lref[1], lref[2], lref[3]);
+    EXPECT_GT(lref[0] + lref[1], 0.0);    // the weld has started: links change
+  }
+  for (int n : {2, 4}) {
+    if (n > world_size()) continue;
+    State got;
+    double l[4];
+    run(n, got, l);
+    if (world_rank() != 0) continue;
+    double dx = 0.0;
+    for (size_t k = 0; k < ref.x.size(); k++) dx = std::max(dx, std::fabs(ref.x[k] - got.x[k]));
+    std::printf("[ FSW np %d ] links broken %.0f, formed %.0f, linked %.0f, tool Fx %.6g N; max "
+                "|dx| vs np 1 %.2e m\n",
+                n, l[0], l[1], l[2], l[3], dx);
+    for (int k = 0; k < 3; k++) EXPECT_EQ(l[k], lref[k]) << "np " << n;
+    EXPECT_LT(dx, 1.0e-12);
+    EXPECT_NEAR(l[3], lref[3], 1.0e-6 * std::fabs(lref[3]) + 1.0e-9);
+  }
+}

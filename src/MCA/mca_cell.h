@@ -58,6 +58,7 @@ namespace MCA_NS {
   struct Cell {
     double face = 0.0;      // S0 / d^2
     double volume = 0.0;    // Omega / d^3
+    double cover = 0.0;     // covering radius of the cell (farthest vertex) / d (spec 7)
 
     double face_area(double d) const { return face * d * d; }
     double cell_volume(double d) const { return volume * d * d * d; }
@@ -70,18 +71,22 @@ namespace MCA_NS {
       case Packing::HEX:    // Omega = (sqrt(3)/2) d^2 t, S0 = d t / sqrt(3), t = d
         c.face = 1.0 / std::sqrt(3.0);
         c.volume = 0.5 * std::sqrt(3.0);
+        c.cover = 1.0 / std::sqrt(3.0);    // hexagon of side d / sqrt(3)
         break;
       case Packing::SQUARE:    // Omega = d^2 t, S0 = d t
         c.face = 1.0;
         c.volume = 1.0;
+        c.cover = 1.0 / std::sqrt(2.0);
         break;
       case Packing::FCC:    // Omega = d^3 / sqrt(2), S0 = d^2 / (2 sqrt(2))
         c.face = 0.5 / std::sqrt(2.0);
         c.volume = 1.0 / std::sqrt(2.0);
+        c.cover = 1.0 / std::sqrt(2.0);    // rhombic dodecahedron: 4-fold vertices at a/2
         break;
       case Packing::SC:    // Omega = d^3, S0 = d^2
         c.face = 1.0;
         c.volume = 1.0;
+        c.cover = 0.5 * std::sqrt(3.0);
         break;
       default:
         break;

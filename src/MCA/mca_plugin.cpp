@@ -6,61 +6,57 @@
 #include "version.h"
 
 #include "compute_mca_atom.h"
+#include "compute_mca_porosity.h"
 #include "fix_mca_bond.h"
 #include "fix_mca_plasticity.h"
+#include "fix_rigid_tool.h"
 #include "pair_mca.h"
 
 using namespace LAMMPS_NS;
 
-static Pair *pair_mca_creator(LAMMPS *lmp)
+namespace {
+Pair *pair_mca_creator(LAMMPS *lmp)
 {
   return new PairMCA(lmp);
 }
 
-static Compute *compute_mca_atom_creator(LAMMPS *lmp, int argc, char **argv)
+// fixes and computes share one constructor signature
+template <class T> T *creator(LAMMPS *lmp, int argc, char **argv)
 {
-  return new ComputeMCAAtom(lmp, argc, argv);
+  return new T(lmp, argc, argv);
 }
 
-static Fix *fix_mca_plasticity_creator(LAMMPS *lmp, int argc, char **argv)
+void add(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *style, const char *name,
+         const char *info, void *factory, bool v1)
 {
-  return new FixMCAPlasticity(lmp, argc, argv);
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.style = style;
+  plugin.name = name;
+  plugin.info = info;
+  plugin.author = "MCA package developers";
+  if (v1)
+    plugin.creator.v1 = (lammpsplugin_factory1 *) factory;
+  else
+    plugin.creator.v2 = (lammpsplugin_factory2 *) factory;
+  plugin.handle = handle;
+  (*reg)(&plugin, lmp);
 }
-
-static Fix *fix_mca_bond_creator(LAMMPS *lmp, int argc, char **argv)
-{
-  return new FixMCABond(lmp, argc, argv);
-}
+}    // namespace
 
 extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
 {
-  lammpsplugin_t plugin;
-  auto register_plugin = (lammpsplugin_regfunc) regfunc;
-
-  plugin.version = LAMMPS_VERSION;
-  plugin.style = "pair";
-  plugin.name = "mca";
-  plugin.info = "MCA pair style: movable cellular automata";
-  plugin.author = "MCA package developers";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &pair_mca_creator;
-  plugin.handle = handle;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "compute";
-  plugin.name = "mca/atom";
-  plugin.info = "MCA per-automaton output";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &compute_mca_atom_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "mca/plasticity";
-  plugin.info = "MCA von Mises plasticity (Wilkins radial return)";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_mca_plasticity_creator;
-  (*register_plugin)(&plugin, lmp);
-
-  plugin.style = "fix";
-  plugin.name = "mca/bond";
-  plugin.info = "MCA fracture and bonding of pairs";
-  plugin.creator.v2 = (lammpsplugin_factory2 *) &fix_mca_bond_creator;
-  (*register_plugin)(&plugin, lmp);
+  auto reg = (lammpsplugin_regfunc) regfunc;
+  add(reg, lmp, handle, "pair", "mca", "MCA pair style: movable cellular automata",
+      (void *) &pair_mca_creator, true);
+  add(reg, lmp, handle, "compute", "mca/atom", "MCA per-automaton output",
+      (void *) &creator<ComputeMCAAtom>, false);
+  add(reg, lmp, handle, "compute", "mca/porosity", "MCA porosity and crack content of a region",
+      (void *) &creator<ComputeMCAPorosity>, false);
+  add(reg, lmp, handle, "fix", "mca/plasticity", "MCA von Mises plasticity (Wilkins radial return)",
+      (void *) &creator<FixMCAPlasticity>, false);
+  add(reg, lmp, handle, "fix", "mca/bond", "MCA fracture and bonding of pairs",
+      (void *) &creator<FixMCABond>, false);
+  add(reg, lmp, handle, "fix", "rigid-tool", "MCA rigid rotating and translating tool",
+      (void *) &creator<FixRigidTool>, false);
 }

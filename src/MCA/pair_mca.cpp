@@ -59,7 +59,7 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   no_virial_fdotr_compute = 1;
   beyond_contact = 1;    // keep the history of stretched links across rebuilds
   comm_forward = 10;     // with fix mca/bond: M, mean stress, tensor, d eps_eq, dw
-  comm_reverse = 15;
+  comm_reverse = 16;
 
   packing = Packing::AUTO;
   mass_scale = 1.0;
@@ -408,6 +408,11 @@ double PairMCA::cell_volume(int i) const
   return cell.cell_volume(2.0 * atom->radius[i]);
 }
 
+double PairMCA::cell_cover(int i) const
+{
+  return cell.cover * 2.0 * atom->radius[i];
+}
+
 double **PairMCA::store() const
 {
   return fix_store ? fix_store->astore : nullptr;
@@ -499,7 +504,7 @@ void PairMCA::grow_scratch()
   destroy_scratch();
   memory->create(de, nmax, 6, "pair:mca:de");
   memory->create(stress, nmax, 6, "pair:mca:stress");
-  memory->create(counts, nmax, 3, "pair:mca:counts");
+  memory->create(counts, nmax, 4, "pair:mca:counts");
   memory->create(dtheta, nmax, "pair:mca:dtheta");
   memory->create(theta, nmax, "pair:mca:theta");
   memory->create(invvol, nmax, "pair:mca:invvol");
@@ -940,7 +945,7 @@ template <int D, bool STAGED> void PairMCA::force_pass(bool update_state)
 
   for (int i = 0; i < nall; i++) {
     for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
-    counts[i][0] = counts[i][1] = counts[i][2] = 0.0;
+    counts[i][0] = counts[i][1] = counts[i][2] = counts[i][3] = 0.0;
   }
   if (!STAGED && strain_wanted)
     for (int i = 0; i < nall; i++)
@@ -1000,6 +1005,8 @@ template <int D, bool STAGED> void PairMCA::force_pass(bool update_state)
       counts[a][1] += 1.0;
       counts[b][1] += 1.0;
     }
+    counts[a][3] += S0;
+    counts[b][3] += S0;
     if (eflag_either) {
       // stored elastic energy of the pair's springs: the stored sigma less its mean-stress
       // part sigma_B (the volumetric energy is the automata's, see finish_atoms)
@@ -1039,7 +1046,7 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
   rev_de = strain_wanted && !staged;
   if (force->newton_pair) {
     comm_stage = REV_STRESS;
-    comm->reverse_comm(this, rev_de ? 15 : 9);
+    comm->reverse_comm(this, rev_de ? 16 : 10);
   }
   double **s = fix_store->astore;
   int *type = atom->type;
@@ -1057,6 +1064,7 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
     s[i][S_NLINK] = counts[i][0];
     s[i][S_NCONTACT] = counts[i][1];
     s[i][S_AREA] = counts[i][2];
+    s[i][S_PAIRAREA] = counts[i][3];
     if (first_links) s[i][S_AREA0] = counts[i][2];
     if (eflag_either) {
       // volumetric (mean-stress) energy of the automaton, Omega (K - 2G/3) theta^2 / 2
@@ -1121,7 +1129,7 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = dtheta[i];
     } else if (comm_stage == REV_STRESS) {
       for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
-      for (int k = 0; k < 3; k++) buf[m++] = counts[i][k];
+      for (int k = 0; k < 4; k++) buf[m++] = counts[i][k];
       if (rev_de)
         for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
     } else if (comm_stage == REV_TRIAL) {
@@ -1144,7 +1152,7 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
       dtheta[i] += buf[m++];
     } else if (comm_stage == REV_STRESS) {
       for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
-      for (int c = 0; c < 3; c++) counts[i][c] += buf[m++];
+      for (int c = 0; c < 4; c++) counts[i][c] += buf[m++];
       if (rev_de)
         for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
     } else if (comm_stage == REV_TRIAL) {

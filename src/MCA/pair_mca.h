@@ -49,6 +49,7 @@ class PairMCA : public Pair {
     S_AREA,         // linked area now (m^2)
     S_DTHETA,       // volumetric strain increment of this step
     S_THETA,        // accumulated volumetric strain (mean-stress energy)
+    S_PAIRAREA,     // area of all pairs now, linked and contact (m^2)
     NSTORE
   };
 
@@ -71,6 +72,9 @@ class PairMCA : public Pair {
   // access for the MCA fixes and computes
   double **store() const;
   double cell_volume(int i) const;
+  // covering radius of automaton i's cell (m): every point of a perfect packing lies
+  // within it of some automaton's centre (compute mca/porosity)
+  double cell_cover(int i) const;
   int material_of_type(int t) const { return type2mat[t]; }
   const MCA_NS::Material &type_material(int t) const { return mat[type2mat[t]]; }
   // interface block of the materials of two types (null if the file has none)
@@ -114,7 +118,7 @@ class PairMCA : public Pair {
   int nmax;
   double **de;        // strain-increment tensor (6) of this step
   double **stress;    // average stress tensor (6) accumulated from the pairs
-  double **counts;    // linked pairs, contact pairs, linked area
+  double **counts;    // linked pairs, contact pairs, linked area, all pairs area
   double *dtheta;     // volumetric strain increment (forward-communicated)
   double *theta;      // accumulated volumetric strain (forward-communicated)
   double *invvol;     // 1 / Omega of each automaton

@@ -1,0 +1,42 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS: compute mca/porosity, void fraction and crack content of a
+   region (spec section 7).
+------------------------------------------------------------------------- */
+
+#ifdef COMPUTE_CLASS
+// clang-format off
+ComputeStyle(mca/porosity,ComputeMCAPorosity);
+// clang-format on
+#else
+
+#ifndef LMP_COMPUTE_MCA_POROSITY_H
+#define LMP_COMPUTE_MCA_POROSITY_H
+
+#include "compute.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class ComputeMCAPorosity : public Compute {
+ public:
+  ComputeMCAPorosity(class LAMMPS *, int, char **);
+  ~ComputeMCAPorosity() override;
+  void init() override;
+  void compute_vector() override;
+
+ private:
+  std::string region_id;
+  class Region *region;
+  class PairMCA *pair;
+  double h;    // sample spacing (m); 0 until set (default 0.2 x smallest size)
+  int h_given;
+  std::vector<int> bin_head, bin_next;           // automata binned by the largest covering radius
+  void sample(double &nvoid, double &ntotal);    // this rank's void and all sample points
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,387 @@
+/* ----------------------------------------------------------------------
+   MCA package for LAMMPS: fix rigid-tool (spec sections 5 and 8).
+   fix ID group rigid-tool center cx cy cz vel vx vy vz omega wx wy wz [ramp T]
+
+   The automata of the group move as one rigid body: centre c(t) = c0 + V D(t), rotation
+   by the angle |omega| D(t) about omega through the moving centre, D(t) = t without a
+   ramp, t^2 / 2T then t - T/2 with one. Positions, velocities and spins are set from the
+   exact formulas every step (no integration, so no drift); the fix tallies the force and
+   torque the material exerts on the tool, the power and the work.
+------------------------------------------------------------------------- */
+
+#include "fix_rigid_tool.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "group.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <mpi.h>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+// R = rotation by angle a about the unit axis u (Rodrigues), row major
+void rotation(const double *u, double a, double *R)
+{
+  const double c = std::cos(a), s = std::sin(a), t = 1.0 - c;
+  R[0] = c + t * u[0] * u[0];
+  R[1] = t * u[0] * u[1] - s * u[2];
+  R[2] = t * u[0] * u[2] + s * u[1];
+  R[3] = t * u[1] * u[0] + s * u[2];
+  R[4] = c + t * u[1] * u[1];
+  R[5] = t * u[1] * u[2] - s * u[0];
+  R[6] = t * u[2] * u[0] - s * u[1];
+  R[7] = t * u[2] * u[1] + s * u[0];
+  R[8] = c + t * u[2] * u[2];
+}
+
+inline void cross(const double *a, const double *b, double *c)
+{
+  c[0] = a[1] * b[2] - a[2] * b[1];
+  c[1] = a[2] * b[0] - a[0] * b[2];
+  c[2] = a[0] * b[1] - a[1] * b[0];
+}
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixRigidTool::FixRigidTool(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), ramp(0.0), t_origin(0.0), xbody(nullptr), work(0.0), power_prev(0.0),
+    have_prev(0)
+{
+  const char *usage =
+      "fix ID group rigid-tool center cx cy cz vel vx vy vz omega wx wy wz [ramp T]";
+  bool got[3] = {false, false, false};
+  int iarg = 3;
+  auto three = [&](const char *key, double *v) {
+    if (iarg + 3 >= narg) error->all(FLERR, "Fix rigid-tool: {} needs 3 values ({})", key, usage);
+    for (int k = 0; k < 3; k++) {
+      const char *a = arg[iarg + 1 + k];
+      char *end = nullptr;
+      const double probe = std::strtod(a, &end);
+      if (end != a && *end == '\0' && !std::isfinite(probe))
+        error->all(FLERR, "Fix rigid-tool: {} value {} is not finite", key, a);
+      v[k] = utils::numeric(FLERR, a, false, lmp);
+    }
+    iarg += 4;
+  };
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "center") == 0) {
+      three("center", c0);
+      got[0] = true;
+    } else if (strcmp(arg[iarg], "vel") == 0) {
+      three("vel", vel);
+      got[1] = true;
+    } else if (strcmp(arg[iarg], "omega") == 0) {
+      three("omega", omg);
+      got[2] = true;
+    } else if (strcmp(arg[iarg], "ramp") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "Fix rigid-tool: ramp needs a value ({})", usage);
+      ramp = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(ramp >= 0.0) || !std::isfinite(ramp))
+        error->all(FLERR, "Fix rigid-tool: ramp {} out of range (valid: T >= 0 s)", arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "Fix rigid-tool: unknown keyword {} (valid: center vel omega ramp)",
+                 arg[iarg]);
+    }
+  }
+  if (!got[0] || !got[1] || !got[2])
+    error->all(FLERR, "Fix rigid-tool: center, vel and omega are all required ({})", usage);
+  if (domain->dimension == 2 && (vel[2] != 0.0 || omg[0] != 0.0 || omg[1] != 0.0))
+    error->all(FLERR,
+               "Fix rigid-tool: in 2D vel must have vz = 0 and omega must be along z "
+               "(wx = wy = 0)");
+  if (group->count(igroup) == 0) error->all(FLERR, "Fix rigid-tool: group {} is empty", arg[1]);
+  {
+    const double *lo = domain->boxlo, *hi = domain->boxhi;
+    for (int k = 0; k < domain->dimension; k++)
+      if (c0[k] < lo[k] || c0[k] > hi[k])
+        error->all(FLERR, "Fix rigid-tool: center ({}, {}, {}) is outside the box", c0[0], c0[1],
+                   c0[2]);
+  }
+
+  time_integrate = 1;    // it sets x and v of its atoms: no other integrator may
+  vector_flag = 1;
+  size_vector = 11;
+  global_freq = 1;
+  extvector = 0;
+  restart_global = 1;
+  restart_peratom = 1;
+  for (double &o : out) o = 0.0;
+
+  t_origin = update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  FixRigidTool::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  double **x = atom->x;
+  imageint *image = atom->image;
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (mask[i] & groupbit) {
+      domain->unmap(x[i], image[i], xbody[i]);
+      for (int k = 0; k < 3; k++) xbody[i][k] -= c0[k];
+    } else {
+      xbody[i][0] = xbody[i][1] = xbody[i][2] = 0.0;
+    }
+  }
+}
+
+FixRigidTool::~FixRigidTool()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(xbody);
+}
+
+int FixRigidTool::setmask()
+{
+  return INITIAL_INTEGRATE | POST_FORCE;
+}
+
+/* ----------------------------------------------------------------------
+   no other time integrator (or second tool) may move the tool's automata
+------------------------------------------------------------------------- */
+
+void FixRigidTool::init()
+{
+  if (!atom->omega_flag || !atom->radius_flag)
+    error->all(FLERR, "Fix rigid-tool requires atom_style sphere");
+  int *mask = atom->mask;
+  for (const auto &f : modify->get_fix_list()) {
+    if (f == this || !f->time_integrate) continue;
+    int mine = 0, all = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((mask[i] & groupbit) && (mask[i] & f->groupbit)) mine++;
+    MPI_Allreduce(&mine, &all, 1, MPI_INT, MPI_SUM, world);
+    if (all > 0)
+      error->all(FLERR,
+                 "Fix rigid-tool {}: {} automata of group {} are also moved by fix {} {} "
+                 "(integrate the plates only, e.g. fix nve/sphere on a group without the tool)",
+                 id, all, group->names[igroup], f->id, f->style);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixRigidTool::elapsed() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt - t_origin;
+}
+
+void FixRigidTool::motion(double t, double *c, double *R, double *V, double *W) const
+{
+  // ramp: rate fraction s(t) and its integral D(t)
+  double s = 1.0, D = t;
+  if (ramp > 0.0) {
+    if (t < ramp) {
+      s = t / ramp;
+      D = 0.5 * t * t / ramp;
+    } else {
+      D = t - 0.5 * ramp;
+    }
+  }
+  const double wn = std::sqrt(omg[0] * omg[0] + omg[1] * omg[1] + omg[2] * omg[2]);
+  const double u[3] = {wn > 0.0 ? omg[0] / wn : 0.0, wn > 0.0 ? omg[1] / wn : 0.0,
+                       wn > 0.0 ? omg[2] / wn : 1.0};
+  rotation(u, wn * D, R);
+  for (int k = 0; k < 3; k++) {
+    c[k] = c0[k] + vel[k] * D;
+    V[k] = vel[k] * s;
+    W[k] = omg[k] * s;
+  }
+}
+
+// x = c + R xbody, v = V + W x (R xbody), spin = W
+void FixRigidTool::set_state(bool positions)
+{
+  double c[3], R[9], V[3], W[3];
+  motion(elapsed(), c, R, V, W);
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double *b = xbody[i];
+    const double r[3] = {R[0] * b[0] + R[1] * b[1] + R[2] * b[2],
+                         R[3] * b[0] + R[4] * b[1] + R[5] * b[2],
+                         R[6] * b[0] + R[7] * b[1] + R[8] * b[2]};
+    double wxr[3];
+    cross(W, r, wxr);
+    if (positions) {
+      double xold[3] = {x[i][0], x[i][1], x[i][2]};
+      for (int k = 0; k < 3; k++) x[i][k] = c[k] + r[k];
+      domain->remap_near(x[i], xold);
+    }
+    for (int k = 0; k < 3; k++) {
+      v[i][k] = V[k] + wxr[k];
+      omega[i][k] = W[k];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixRigidTool::setup(int /*vflag*/)
+{
+  set_state(false);    // x is exact already; v and spins of the current time
+  tally();
+  power_prev = out[6];
+  have_prev = 1;
+}
+
+void FixRigidTool::initial_integrate(int /*vflag*/)
+{
+  set_state(true);
+}
+
+void FixRigidTool::post_force(int /*vflag*/)
+{
+  tally();
+  // trapezoidal rule between this step's and the last step's power
+  if (have_prev) work += 0.5 * (power_prev + out[6]) * update->dt;
+  power_prev = out[6];
+  have_prev = 1;
+  out[7] = work;
+}
+
+// force on the tool, torque about its centre (pair forces and torques on its automata),
+// power F.V + T.W (negative while the tool drives the material), centre position
+void FixRigidTool::tally()
+{
+  double c[3], R[9], V[3], W[3];
+  motion(elapsed(), c, R, V, W);
+  double **x = atom->x, **f = atom->f, **torque = atom->torque;
+  imageint *image = atom->image;
+  int *mask = atom->mask;
+  double mine[6] = {0, 0, 0, 0, 0, 0}, all[6];
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double xu[3], r[3], rxf[3];
+    domain->unmap(x[i], image[i], xu);
+    for (int k = 0; k < 3; k++) r[k] = xu[k] - c[k];
+    cross(r, f[i], rxf);
+    for (int k = 0; k < 3; k++) {
+      mine[k] += f[i][k];
+      mine[3 + k] += rxf[k] + torque[i][k];
+    }
+  }
+  MPI_Allreduce(mine, all, 6, MPI_DOUBLE, MPI_SUM, world);
+  for (int k = 0; k < 6; k++) out[k] = all[k];
+  out[6] =
+      all[0] * V[0] + all[1] * V[1] + all[2] * V[2] + all[3] * W[0] + all[4] * W[1] + all[5] * W[2];
+  out[7] = work;
+  for (int k = 0; k < 3; k++) out[8 + k] = c[k];
+}
+
+/* ----------------------------------------------------------------------
+   [1-3] force on the tool (N), [4-6] torque about its centre (N m), [7] power F.V + T.omega
+   (W), [8] its time integral (J), [9-11] centre position (m)
+------------------------------------------------------------------------- */
+
+double FixRigidTool::compute_vector(int n)
+{
+  return out[n];
+}
+
+// "center": the centre now (3 values)
+void *FixRigidTool::extract(const char *name, int &dim)
+{
+  dim = 1;
+  if (strcmp(name, "center") == 0) return &out[8];
+  return nullptr;    // "body" too: this is not a rigid-body fix (velocity ... rigid etc.)
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixRigidTool::write_restart(FILE *fp)
+{
+  if (comm->me == 0) {
+    double list[7] = {t_origin, c0[0], c0[1], c0[2], work, power_prev, double(have_prev)};
+    int size = 7 * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), 7, fp);
+  }
+}
+
+void FixRigidTool::restart(char *buf)
+{
+  auto *list = reinterpret_cast<double *>(buf);
+  t_origin = list[0];
+  for (int k = 0; k < 3; k++) c0[k] = list[1 + k];
+  work = list[4];
+  power_prev = list[5];
+  have_prev = static_cast<int>(list[6]);
+  out[7] = work;
+}
+
+double FixRigidTool::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * 3 * sizeof(double);
+}
+
+void FixRigidTool::grow_arrays(int nmax)
+{
+  memory->grow(xbody, nmax, 3, "rigid-tool:xbody");
+}
+
+void FixRigidTool::copy_arrays(int i, int j, int /*delflag*/)
+{
+  for (int k = 0; k < 3; k++) xbody[j][k] = xbody[i][k];
+}
+
+// automata created later are not part of the tool
+void FixRigidTool::set_arrays(int i)
+{
+  if (atom->mask[i] & groupbit)
+    error->one(FLERR, "Fix rigid-tool {}: automaton {} joined the tool after the fix was defined",
+               id, atom->tag[i]);
+  xbody[i][0] = xbody[i][1] = xbody[i][2] = 0.0;
+}
+
+int FixRigidTool::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < 3; k++) buf[k] = xbody[i][k];
+  return 3;
+}
+
+int FixRigidTool::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < 3; k++) xbody[nlocal][k] = buf[k];
+  return 3;
+}
+
+int FixRigidTool::pack_restart(int i, double *buf)
+{
+  buf[0] = 4;
+  for (int k = 0; k < 3; k++) buf[1 + k] = xbody[i][k];
+  return 4;
+}
+
+void FixRigidTool::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < 3; k++) xbody[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixRigidTool::maxsize_restart()
+{
+  return 4;
+}
+
+int FixRigidTool::size_restart(int /*nlocal*/)
+{
+  return 4;
+}

@@ -1,0 +1,66 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MCA package for LAMMPS: fix rigid-tool, a rigid, non-destructive tool made of
+   automata that translates and rotates with prescribed, exact kinematics (spec
+   section 5).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(rigid-tool,FixRigidTool);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_RIGID_TOOL_H
+#define LMP_FIX_RIGID_TOOL_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixRigidTool : public Fix {
+ public:
+  FixRigidTool(class LAMMPS *, int, char **);
+  ~FixRigidTool() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void post_force(int) override;
+  double compute_vector(int) override;
+  void *extract(const char *, int &) override;
+
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int maxsize_restart() override;
+  int size_restart(int) override;
+
+  // exact rigid motion at time t after the fix was defined: centre c, rotation R (row
+  // major 3x3), velocity V and rotation rate W of the centre (ramped)
+  void motion(double t, double *c, double *R, double *V, double *W) const;
+
+ private:
+  double c0[3], vel[3], omg[3];    // centre at definition (m), velocity (m/s), omega (rad/s)
+  double ramp;                     // s, linear ramp of vel and omega from 0 (0: none)
+  double t_origin;                 // simulation time at definition (s)
+  double **xbody;                  // per atom: position - centre at definition (m)
+  double out[11];                  // F(3), T(3), power, work, centre(3)
+  double work, power_prev;         // cumulative work of [7] (J), last power (W)
+  int have_prev;
+
+  double elapsed() const;
+  void set_state(bool positions);    // x (if positions), v, omega of the tool atoms now
+  void tally();                      // force and torque on the tool, power and work
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,41 @@
+# The quick FSW deck (examples/fsw/in.fsw -var quick 1: d = 0.5 mm, a 2 mm weld at
+# V_rot/V_trans = 9.5) runs as shipped in a scratch copy; its RESULT lines are checked
+# against tests/data/fsw_quick_ref.txt, each "name value tolerance" (absolute), and the
+# pictures and data files it promises must exist.
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK}/examples/fsw)
+file(COPY ${REPO}/potentials DESTINATION ${WORK})
+file(COPY ${REPO}/examples/fsw/in.fsw DESTINATION ${WORK}/examples/fsw)
+execute_process(COMMAND ${LMP} -in in.fsw -var quick 1 -log log.fsw
+  WORKING_DIRECTORY ${WORK}/examples/fsw RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_VARIABLE _err)
+if(NOT _rc EQUAL 0)
+  message(FATAL_ERROR "in.fsw -var quick 1 failed (${_rc}):\n${_out}\n${_err}")
+endif()
+string(REGEX MATCHALL "RESULT[^\n]*" _results "${_out}")
+foreach(_r ${_results})
+  message(STATUS "${_r}")
+endforeach()
+file(STRINGS ${REF} _refs REGEX "^[a-z]")
+foreach(_line ${_refs})
+  string(REGEX REPLACE "[ \t]+" ";" _f "${_line}")
+  list(GET _f 0 _name)
+  list(GET _f 1 _want)
+  list(GET _f 2 _tol)
+  if(NOT _out MATCHES " ${_name} ([-0-9.e+]+)")
+    message(FATAL_ERROR "quick FSW: no value for ${_name} in the RESULT lines")
+  endif()
+  set(_got ${CMAKE_MATCH_1})
+  # abs(got - want) <= tol (cmake has no floating-point arithmetic)
+  execute_process(COMMAND /usr/bin/python3 -c
+    "import sys; g,w,t=map(float,sys.argv[1:]); sys.exit(0 if abs(g-w)<=t else 1)" ${_got} ${_want} ${_tol}
+    RESULT_VARIABLE _ok)
+  if(NOT _ok EQUAL 0)
+    message(FATAL_ERROR "quick FSW: ${_name} = ${_got}, reference ${_want} +- ${_tol}")
+  endif()
+  message(STATUS "quick FSW: ${_name} = ${_got} (reference ${_want} +- ${_tol})")
+endforeach()
+foreach(_f fsw.png fsw.dump mixing.dat tool.dat)
+  if(NOT EXISTS ${WORK}/examples/fsw/${_f})
+    message(FATAL_ERROR "quick FSW: ${_f} was not written")
+  endif()
+endforeach()
