@@ -263,6 +263,31 @@ TEST(Porosity, isolated_holes_give_their_area)
   }
 }
 
+// a region that moves (region ... move, as a region following the tool) samples where it is
+// now: the same numbers as a static region placed there
+TEST(Porosity, moving_region)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(hex_block_2d(20, 20, D) +
+          "region hole cylinder z 0.0121 0.0083 0.0021 INF INF units box\ndelete_atoms region hole\n"
+          "pair_style mca packing hex\npair_coeff * * " + potential("duralumin.mca") + " D16T D16T\n"
+          "timestep 1.0e-8\nvariable dx equal 500.0*time\n"    // 5 mm after 1000 steps
+          "region rm block 0.0043 0.0083 0.0061 0.0111 INF INF units box move v_dx NULL NULL\n"
+          "region rs block 0.0093 0.0133 0.0061 0.0111 INF INF units box\n"
+          "compute pm all mca/porosity region rm resolution 5e-5\n"
+          "compute ps all mca/porosity region rs resolution 5e-5\n"
+          "thermo_style custom step c_pm[1] c_ps[1] c_pm[3] c_ps[3]\nrun 0");
+  const double before = sim.eval("c_pm[1]");
+  sim.cmd("run 1000");
+  const double pm = sim.eval("c_pm[1]"), ps = sim.eval("c_ps[1]");
+  std::printf("[ porosity ] moving region: %.6f at the start, %.6f after moving 5 mm onto a "
+              "hole; static region there %.6f\n", before, pm, ps);
+  EXPECT_EQ(before, 0.0);
+  EXPECT_GT(pm, 0.1);
+  EXPECT_DOUBLE_EQ(pm, ps);
+  EXPECT_EQ(sim.eval("c_pm[3]"), sim.eval("c_ps[3]"));
+}
+
 // the two rows at a joint line between two blocks: each automaton has 4 linked pairs and 2
 // contact pairs across the joint, so the crack content is 1/3
 TEST(Porosity, crack_content_of_a_joint)

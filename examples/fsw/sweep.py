@@ -43,33 +43,94 @@ def run_regime(ratio, args, comm=None):
     os.chdir(HERE)    # the deck finds ../../potentials
     lmp = lammps(cmdargs=cmd, comm=comm) if comm is not None else lammps(cmdargs=cmd)
     lmp.file("in.fsw")
-    res = {
-        "ratio": ratio,
-        "V_trans_m_s": vtrans,
-        "porosity_pct": 100.0 * lmp.extract_compute("por", 0, 1)[0],
-        "crack_pct": 100.0 * lmp.extract_compute("por", 0, 1)[1],
-        "automata_in_seam": lmp.extract_compute("por", 0, 1)[2],
-        "seam_above_mm": 1e3 * lmp.extract_variable("wup"),
-        "seam_below_mm": 1e3 * lmp.extract_variable("wlo"),
-        "tool_work_J": lmp.extract_variable("wtool"),
-        "energy_residual": lmp.extract_variable("resid") / max(lmp.extract_variable("wtool"), 1e-30),
-        "links_broken": lmp.extract_fix("bond", 0, 1, 2),
-        "links_formed": lmp.extract_fix("bond", 0, 1, 3),
-        "automata": lmp.get_natoms(),
-        "steps": lmp.get_thermo("step"),
-        "ranks": lmp.extract_setting("world_size"),
-    }
+    steps = lmp.get_thermo("step")
+    ranks = lmp.extract_setting("world_size")
+    natoms = lmp.get_natoms()
     lmp.close()
     os.chdir(cwd)
+    res = collect(out, ratio)
+    res["steps"], res["ranks"], res["automata"] = steps, ranks, natoms
+    res["wall_s"] = time.time() - t0
+    return res
+
+
+def collect(out, ratio):
+    """A regime's results from its files: the RESULT lines of log.lammps, tool.dat, fsw.dump."""
+    vals = {}
+    for line in open(os.path.join(out, "log.lammps")):
+        if line.startswith("RESULT"):
+            f = line.split()[1:]
+            for k in range(0, len(f) - 1, 2):
+                vals[f[k]] = float(f[k + 1])
+    res = {
+        "ratio": ratio,
+        "V_trans_m_s": VROT / ratio,
+        "porosity_pct": 100.0 * vals["porosity"],
+        "crack_pct": 100.0 * vals["crack"],
+        "automata_in_seam": vals["automata"],
+        "seam_above_mm": 1e3 * vals["seam_above"],
+        "seam_below_mm": 1e3 * vals["seam_below"],
+        "tool_work_J": vals["tool_work"],
+        "energy_residual": vals["residual_fraction"],
+        "links_broken": vals["links_broken"],
+        "links_formed": vals["links_formed"],
+    }
     res["seam_below_over_above"] = res["seam_below_mm"] / max(res["seam_above_mm"], 1e-30)
-    # mean tool torque over the second half of the weld (tool.dat: time x Fx Fy Tz ...)
+    # mean tool torque and force over the second half of the weld (tool.dat columns:
+    # time x Fx Fy Tz ...)
     rows = [list(map(float, line.split())) for line in open(os.path.join(out, "tool.dat"))
             if line.strip() and not line.startswith("#")]
     half = rows[len(rows) // 2:]
     res["torque_N_m"] = sum(r[4] for r in half) / max(len(half), 1)
     res["Fx_N"] = sum(r[2] for r in half) / max(len(half), 1)
-    res["wall_s"] = time.time() - t0
     res["paper_porosity_pct"] = PAPER.get(ratio, float("nan"))
+    res.update(analyse(out))
+    return res
+
+
+def last_frame(dump):
+    """The last frame of fsw.dump as a dict of numpy columns."""
+    import numpy as np
+
+    text = open(dump).read().split("ITEM: TIMESTEP")[-1].splitlines()
+    head = [k for k, line in enumerate(text) if line.startswith("ITEM: ATOMS")][0]
+    names = text[head].split()[2:]
+    data = np.array([list(map(float, line.split())) for line in text[head + 1:] if line.strip()])
+    return {n: data[:, k] for k, n in enumerate(names)}
+
+
+def analyse(out, R=1.5e-3):
+    """Mixing behind the tool and the material in front of it, from the final frame."""
+    import numpy as np
+
+    f = last_frame(os.path.join(out, "fsw.dump"))
+    rows = [list(map(float, line.split())) for line in open(os.path.join(out, "tool.dat"))
+            if line.strip() and not line.startswith("#")]
+    xc = rows[-1][1]
+    plates = f["type"] < 3
+    y, x = f["y"], f["x"]
+    tool = f["type"] == 3
+    yj = 0.5 * (y[tool].max() + y[tool].min())
+    band = plates & (np.abs(y - yj) < R)
+    res = {}
+    # mixing index behind the tool: share of the "foreign" plate on each side of the joint
+    # line (Me1 below it, Me2 above it), in slices of R/3 from the tool's rear edge
+    prof = []
+    for k in range(9):
+        x1, x0 = xc - R - k * R / 3, xc - R - (k + 1) * R / 3
+        sl = band & (x < x1) & (x >= x0)
+        above, below = sl & (y > yj), sl & (y < yj)
+        fa = np.mean(f["type"][above] == 2) if above.any() else float("nan")
+        fb = np.mean(f["type"][below] == 1) if below.any() else float("nan")
+        prof.append(((k + 0.5) / 3, fa, fb))
+    res["mixing_profile"] = prof
+    # in front of the tool: automata per lattice site (1 = perfect packing) and pressure
+    front = plates & (x > xc + R) & (x < xc + 2 * R) & (np.abs(y - yj) < R)
+    ref = plates & (x > xc + 3 * R) & (x < xc + 4 * R) & (np.abs(y - yj) < R)
+    res["front_density"] = front.sum() / max(ref.sum(), 1)
+    res["front_pressure_MPa"] = -1e-6 * np.mean(0.5 * (f["sxx"][front] + f["syy"][front]))
+    res["rear_pressure_MPa"] = -1e-6 * np.mean(0.5 * (f["sxx"][band & (x < xc - R) & (x > xc - 2 * R)]
+                                                      + f["syy"][band & (x < xc - R) & (x > xc - 2 * R)]))
     return res
 
 
@@ -101,6 +162,19 @@ def plot(results, outdir):
     fig.tight_layout()
     png = os.path.join(outdir, "porosity_vs_ratio.png")
     fig.savefig(png, dpi=120)
+    # mixing behind the tool: the foreign plate's share on each side of the joint line
+    fig, axes = plt.subplots(1, len(rs), figsize=(4 * len(rs), 3.5), sharey=True, squeeze=False)
+    for ax, r in zip(axes[0], sorted(rs, key=lambda r: -r["ratio"])):
+        d = [p[0] for p in r["mixing_profile"]]
+        ax.plot(d, [p[1] for p in r["mixing_profile"]], "o-", color="r", label="Me2 above the joint line")
+        ax.plot(d, [p[2] for p in r["mixing_profile"]], "s-", color="b", label="Me1 below it")
+        ax.set_title(f"V_rot/V_trans = {r['ratio']:g}")
+        ax.set_xlabel("distance behind the tool's rear edge / R")
+        ax.set_ylim(0, 1)
+    axes[0][0].set_ylabel("share of the other plate's material")
+    axes[0][0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(outdir, "mixing_behind_tool.png"), dpi=120)
     return png
 
 
@@ -114,6 +188,8 @@ def main():
     ap.add_argument("--travel", type=float, default=None, help="tool travel (m)")
     ap.add_argument("--ms", type=float, default=100.0, help="mass scaling factor")
     ap.add_argument("--outdir", default="fsw_sweep")
+    ap.add_argument("--report", action="store_true",
+                    help="no runs: rebuild the table and plots from the regimes in --outdir")
     args = ap.parse_args()
     args.outdir = os.path.abspath(args.outdir)
     os.makedirs(args.outdir, exist_ok=True)
@@ -122,7 +198,18 @@ def main():
     ratios.sort(reverse=True)
 
     t0 = time.time()
-    if args.mpi:
+    if args.report:
+        results = []
+        for r in ratios:
+            out = os.path.join(args.outdir, f"ratio_{r:g}")
+            res = collect(out, r)
+            res["wall_s"] = float("nan")
+            for line in open(os.path.join(out, "log.lammps")):
+                if line.startswith("Total wall time:"):
+                    h, m, sec = map(int, line.split()[-1].split(":"))
+                    res["wall_s"] = 3600 * h + 60 * m + sec
+            results.append(res)
+    elif args.mpi:
         from mpi4py import MPI
 
         comm = MPI.COMM_WORLD
@@ -146,6 +233,7 @@ def main():
     table = os.path.join(args.outdir, "fsw_table.csv")
     keys = ["ratio", "V_trans_m_s", "porosity_pct", "paper_porosity_pct", "crack_pct",
             "seam_above_mm", "seam_below_mm", "seam_below_over_above", "torque_N_m", "Fx_N",
+            "front_density", "front_pressure_MPa", "rear_pressure_MPa",
             "tool_work_J", "energy_residual", "links_broken", "links_formed", "automata",
             "automata_in_seam", "steps", "ranks", "wall_s"]
     with open(table, "w", newline="") as f:
@@ -154,6 +242,11 @@ def main():
         for r in sorted(results, key=lambda r: -r["ratio"]):
             w.writerow(r)
     print(f"[sweep] table: {table}")
+    with open(os.path.join(args.outdir, "mixing_behind_tool.csv"), "w") as f:
+        f.write("ratio,distance_behind_rear_edge_over_R,Me2_share_above_joint,Me1_share_below_joint\n")
+        for r in sorted(results, key=lambda r: -r["ratio"]):
+            for dist, fa, fb in r["mixing_profile"]:
+                f.write(f"{r['ratio']:g},{dist:.3f},{fa:.4f},{fb:.4f}\n")
     try:
         print(f"[sweep] plot: {plot(results, args.outdir)}")
     except ImportError:
