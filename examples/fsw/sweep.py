@@ -148,6 +148,7 @@ def plot(results, outdir):
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     rs = sorted(results, key=lambda r: r["ratio"])
     fig, ax = plt.subplots(figsize=(6, 4))
@@ -158,6 +159,7 @@ def plot(results, outdir):
     ax.set_xscale("log")
     ax.set_xticks(sorted(PAPER))
     ax.set_xticklabels([f"{k:g}" for k in sorted(PAPER)])
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.legend()
     fig.tight_layout()
     png = os.path.join(outdir, "porosity_vs_ratio.png")
