@@ -56,8 +56,7 @@ inline void cross(const double *a, const double *b, double *c)
 /* ---------------------------------------------------------------------- */
 
 FixRigidTool::FixRigidTool(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), ramp(0.0), t_origin(0.0), xbody(nullptr), work(0.0), power_prev(0.0),
-    have_prev(0)
+    Fix(lmp, narg, arg), ramp(0.0), t_origin(0.0), xbody(nullptr), work(0.0), power_prev(0.0)
 {
   const char *usage =
       "fix ID group rigid-tool center cx cy cz vel vx vy vz omega wx wy wz [ramp T]";
@@ -236,7 +235,6 @@ void FixRigidTool::setup(int /*vflag*/)
   set_state(false);    // x is exact already; v and spins of the current time
   tally();
   power_prev = out[6];
-  have_prev = 1;
 }
 
 void FixRigidTool::initial_integrate(int /*vflag*/)
@@ -248,9 +246,8 @@ void FixRigidTool::post_force(int /*vflag*/)
 {
   tally();
   // trapezoidal rule between this step's and the last step's power
-  if (have_prev) work += 0.5 * (power_prev + out[6]) * update->dt;
+  work += 0.5 * (power_prev + out[6]) * update->dt;    // setup() set power_prev
   power_prev = out[6];
-  have_prev = 1;
   out[7] = work;
 }
 
@@ -306,10 +303,10 @@ void *FixRigidTool::extract(const char *name, int &dim)
 void FixRigidTool::write_restart(FILE *fp)
 {
   if (comm->me == 0) {
-    double list[7] = {t_origin, c0[0], c0[1], c0[2], work, power_prev, double(have_prev)};
-    int size = 7 * sizeof(double);
+    double list[6] = {t_origin, c0[0], c0[1], c0[2], work, power_prev};
+    int size = 6 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 7, fp);
+    fwrite(list, sizeof(double), 6, fp);
   }
 }
 
@@ -320,7 +317,6 @@ void FixRigidTool::restart(char *buf)
   for (int k = 0; k < 3; k++) c0[k] = list[1 + k];
   work = list[4];
   power_prev = list[5];
-  have_prev = static_cast<int>(list[6]);
   out[7] = work;
 }
 

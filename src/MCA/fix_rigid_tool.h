@@ -53,7 +53,6 @@ class FixRigidTool : public Fix {
   double **xbody;                  // per atom: position - centre at definition (m)
   double out[11];                  // F(3), T(3), power, work, centre(3)
   double work, power_prev;         // cumulative work of [7] (J), last power (W)
-  int have_prev;
 
   double elapsed() const;
   void set_state(bool positions);    // x (if positions), v, omega of the tool atoms now
