@@ -25,6 +25,8 @@ option(MCA_BUILD_LAMMPS "Build lmp/liblammps with the MCA package compiled in" O
 option(MCA_BUILD_PLUGIN "Build the MCA plugin mcaplugin.so" ON)
 option(MCA_BUILD_TESTS "Build the MCA tests (needs GoogleTest and MCA_BUILD_LAMMPS)" ON)
 option(MCA_PLAIN_LAMMPS "Build a plain LAMMPS (no MCA) to test the plugin in" ON)
+option(MCA_SANITIZE "Compile the MCA sources and tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MCA_FUZZ "Build the material-file fuzz harness (clang++ with libFuzzer)" ON)
 set(MCA_LAMMPS_FLAVOUR "trixie" CACHE STRING "Default LAMMPS source when LAMMPS_SOURCE_DIR is unset: trixie or unstable")
 set_property(CACHE MCA_LAMMPS_FLAVOUR PROPERTY STRINGS trixie unstable)
 set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (the directory holding cmake/ and src/)")
@@ -63,7 +65,10 @@ message(STATUS "MCA: LAMMPS source ${LAMMPS_SOURCE_DIR} (version ${MCA_LAMMPS_VE
 set(MCA_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/MCA)
 file(GLOB MCA_SOURCES CONFIGURE_DEPENDS ${MCA_SOURCE_DIR}/[^.]*.cpp)
 list(REMOVE_ITEM MCA_SOURCES ${MCA_SOURCE_DIR}/mca_plugin.cpp)
-set(MCA_WARNINGS -Wall -Wextra)
+# GCC's SLP vectoriser packs pairs of scalar stores of the pair kernels into 16-byte reloads
+# that stall on store forwarding (perf annotate: the top samples of increment_pair); without
+# it pair mca runs ~10% faster with bitwise the same results (bench/README.md)
+set(MCA_WARNINGS -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
 
 # LAMMPS build settings shared by the MCA build and the plain (plugin host) build.
 set(MCA_LAMMPS_PACKAGES GRANULAR BPM KSPACE PLUGIN)    # KSPACE: FFTW3 as the FFT library
@@ -96,7 +101,17 @@ if(MCA_BUILD_LAMMPS)
     get_filename_component(_n ${_h} NAME)
     configure_file(${_h} ${CMAKE_BINARY_DIR}/lammps/styles/${_n} COPYONLY)
   endforeach()
-  set_source_files_properties(${MCA_SOURCES} PROPERTIES COMPILE_OPTIONS "${MCA_WARNINGS}")
+  # MCA_SANITIZE instruments the MCA sources and the tests only: the LAMMPS core compiles
+  # with the flags of the normal build (so ccache shares its objects), and the sanitizer
+  # runtimes come in through the link of liblammps, lmp and the tests (tools/mca sanitize)
+  set(MCA_SANITIZE_FLAGS "")
+  if(MCA_SANITIZE)
+    set(MCA_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer)
+    target_link_options(lammps PUBLIC -fsanitize=address,undefined)
+  endif()
+  set_source_files_properties(${MCA_SOURCES} PROPERTIES COMPILE_OPTIONS
+    "${MCA_WARNINGS};${MCA_SANITIZE_FLAGS}")
   list(APPEND CMAKE_MODULE_PATH ${LAMMPS_SOURCE_DIR}/cmake/Modules)
   include(StyleHeaderUtils)
   RegisterStyles(${MCA_SOURCE_DIR})

@@ -1,52 +1,92 @@
 #!/usr/bin/env bash
-# Throughput of pair_style mca side by side with LAMMPS's own granular styles on the same
-# configuration, 1 and 2 MPI ranks, in one invocation.
+# Throughput of pair_style mca side by side with LAMMPS's own granular styles and BPM on the
+# same configurations, 1 and 2 MPI ranks, in one invocation (bench/README.md).
 #   bench/run.sh [path/to/lmp]       (default: build/lmp)
-# Styles: mca (elastic), mca_plastic (with fix mca/plasticity, past yield), mca_full (plasticity
-# and fix mca/bond), gran/hooke/history,
-# granular (hooke + linear_history). Prints automaton-steps per second per core for each and
-# the ratios MCA / peer.
+# Configurations: 2d = in.block2d (hexagonal, 60,401 automata), 3d = in.block3d (fcc,
+# 104,026 automata), both compressed; fsw = stage 3 of the FSW quick deck (examples/fsw,
+# fracture and bonding happening; MCA only, the peers have no such model).
+# Styles: mca (elastic), mca_plastic (fix mca/plasticity, past yield), mca_full (plasticity
+# and fix mca/bond), hooke = gran/hooke/history, granular = hooke + linear_history, bpm =
+# bond_style bpm/rotational + pair granular contacts.
+# Prints automaton-steps per second per core for each, the ratios MCA / peer, the 2-rank
+# speedups and the peak memory (max RSS summed over the ranks) per automaton.
+# Environment: MCA_BENCH_REPEAT (best of R runs, default 2), MCA_BENCH_STEPS2D (1000),
+# MCA_BENCH_STEPS3D (200), MCA_BENCH_GEOMS ("2d 3d fsw"), MCA_BENCH_STYLES, MCA_BENCH_EXTRA
+# (more -var settings for the block decks, e.g. "-var nx 30 -var ny 20" for a quick check).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-lmp=${1:-$here/../build/lmp}
-nsteps=${MCA_BENCH_STEPS:-1000}
-repeat=${MCA_BENCH_REPEAT:-3}    # best of R runs (shared machines are noisy)
+lmp=$(readlink -f "${1:-$here/../build/lmp}")
+repeat=${MCA_BENCH_REPEAT:-2}    # best of R runs (shared machines are noisy)
+geoms=${MCA_BENCH_GEOMS:-"2d 3d fsw"}
+styles=${MCA_BENCH_STYLES:-"mca mca_plastic mca_full hooke granular bpm"}
+declare -A steps=([2d]=${MCA_BENCH_STEPS2D:-1000} [3d]=${MCA_BENCH_STEPS3D:-200})
 export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$here"
 declare -A rate
-for np in 1 2; do
-  for style in mca mca_plastic mca_full hooke granular; do
-    best=
-    for r in $(seq "$repeat"); do
-      log="$work/log.$style.$np.$r"
-      mpirun --oversubscribe --allow-run-as-root -np $np "$lmp" -in in.block2d -var style $style \
-        -var nsteps "$nsteps" -log "$log" -screen none
-      # last "Loop time of T on P procs for N steps with A atoms"
-      tr=$(grep "^Loop time" "$log" | tail -n1 | awk '{print $4}')
-      if [ -z "$best" ] || awk -v a="$tr" -v b="$best" 'BEGIN{exit !(a < b)}'; then best=$tr; bestlog=$log; fi
+echo "# $(date -u +%Y-%m-%d) $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "# LAMMPS $("$lmp" -h | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - \(.*\)$/\1/p' | head -n1)"
+
+# one run: prints "seconds procs steps atoms peak_rss_kB_summed"
+one_run() {
+  local geom=$1 style=$2 np=$3 log=$4
+  local -a deck
+  if [ "$geom" = fsw ]; then
+    mkdir -p "$work/fsw" && cp -r "$here/../potentials" "$work/" && mkdir -p "$work/fsw/out"
+    deck=(-in "$here/../examples/fsw/in.fsw" -var quick 1 -var t1 1 -var t2 0.5 -var travel 0.4e-3
+      -var out "$work/fsw/out" -var pot "$here/../potentials/duralumin.mca")
+  else
+    # shellcheck disable=SC2206
+    deck=(-in "in.block$geom" -var style "$style" -var nsteps "${steps[$geom]}" ${MCA_BENCH_EXTRA:-})
+  fi
+  mpirun --oversubscribe --allow-run-as-root -np "$np" /usr/bin/time -f "RSS_KB %M" -a -o "$log.rss" \
+    "$lmp" "${deck[@]}" -log "$log" -screen none
+  local line
+  if [ "$geom" = fsw ]; then    # the weld (stage 3) is the fourth run of the deck
+    line=$(grep "^Loop time" "$log" | sed -n 4p)
+  else                          # the timed run follows the warm-up run
+    line=$(grep "^Loop time" "$log" | tail -n1)
+  fi
+  echo "$(echo "$line" | awk '{print $4, $6, $9, $12}') $(awk '{s += $2} END {print s}' "$log.rss")"
+}
+
+for geom in $geoms; do
+  list=$styles
+  [ "$geom" = fsw ] && list=mca_full
+  for np in 1 2; do
+    for style in $list; do
+      best=
+      for r in $(seq "$repeat"); do
+        read -r t p n a rss < <(one_run "$geom" "$style" "$np" "$work/log.$geom.$style.$np.$r")
+        if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN{exit !(a < b)}'; then
+          best=$t bp=$p bn=$n ba=$a brss=$rss
+        fi
+      done
+      rate[$geom.$style.$np]=$(awk -v t="$best" -v p="$bp" -v n="$bn" -v a="$ba" 'BEGIN{printf "%.4g", a*n/t/p}')
+      printf "%-4s %-12s np=%d %7d automata %5d steps %8.3f s %10s automaton-steps/s/core  peak %6.1f kB/automaton\n" \
+        "$geom" "$style" "$np" "$ba" "$bn" "$best" "${rate[$geom.$style.$np]}" \
+        "$(awk -v r="$brss" -v a="$ba" 'BEGIN{print r/a}')"
     done
-    log=$bestlog
-    read -r t p n a < <(grep "^Loop time" "$log" | tail -n1 | awk '{print $4, $6, $9, $12}')
-    rss=$(grep -m1 "Per MPI rank memory" "$log" | awk '{print $(NF-5)}' || echo "?")
-    rate[$style.$np]=$(awk -v t="$t" -v p="$p" -v n="$n" -v a="$a" 'BEGIN{printf "%.4g", a*n/t/p}')
-    printf "%-10s np=%d  %7d automata  %5d steps  %8.3f s  %10s automaton-steps/s/core  (%s MB/rank)\n" \
-      "$style" "$np" "$a" "$n" "$t" "${rate[$style.$np]}" "$rss"
   done
 done
-for np in 1 2; do
-  for peer in hooke granular; do
-    awk -v m="${rate[mca.$np]}" -v g="${rate[$peer.$np]}" -v np=$np -v peer=$peer \
-      'BEGIN{printf "np=%d  mca / %-9s = %.2f\n", np, peer, m/g}'
+
+ratio() {    # geom np mca-style peer
+  local m=${rate[$1.$3.$2]:-} g=${rate[$1.$4.$2]:-}
+  [ -n "$m" ] && [ -n "$g" ] && awk -v m="$m" -v g="$g" -v s="$1 np=$2 $3 / $4" 'BEGIN{printf "%-34s = %.2f\n", s, m/g}'
+  return 0
+}
+for geom in 2d 3d; do
+  for np in 1 2; do
+    for m in mca mca_plastic mca_full; do
+      for peer in hooke granular bpm; do ratio "$geom" "$np" "$m" "$peer"; done
+    done
   done
 done
-for np in 1 2; do
-  for m in mca_plastic mca_full; do
-    awk -v m="${rate[$m.$np]}" -v g="${rate[granular.$np]}" -v np=$np -v s=$m \
-      'BEGIN{printf "np=%d  %-11s / granular = %.2f\n", np, s, m/g}'
+for geom in $geoms; do
+  for m in mca mca_plastic mca_full hooke granular bpm; do
+    a=${rate[$geom.$m.1]:-} b=${rate[$geom.$m.2]:-}
+    [ -n "$a" ] && [ -n "$b" ] && awk -v a="$a" -v b="$b" -v s="$geom $m" 'BEGIN{printf "%-20s 2-rank speedup = %.2f\n", s, 2*b/a}'
   done
 done
-awk -v a="${rate[mca.1]}" -v b="${rate[mca.2]}" 'BEGIN{printf "mca 2-rank speedup = %.2f\n", 2*b/a}'
-awk -v a="${rate[mca_plastic.1]}" -v b="${rate[mca_plastic.2]}" 'BEGIN{printf "mca_plastic 2-rank speedup = %.2f\n", 2*b/a}'
-awk -v a="${rate[mca_full.1]}" -v b="${rate[mca_full.2]}" 'BEGIN{printf "mca_full 2-rank speedup = %.2f\n", 2*b/a}'
+exit 0

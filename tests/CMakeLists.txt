@@ -11,7 +11,7 @@ function(mca_test_executable name)
     ${PROJECT_SOURCE_DIR}/src/MCA
     ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE ${MCA_TEST_DEFS} LAMMPS_SMALLBIG)
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
+  target_compile_options(${name} PRIVATE -Wall -Wextra ${MCA_SANITIZE_FLAGS})
   target_link_libraries(${name} PRIVATE lammps GTest::gtest MPI::MPI_CXX yaml-cpp)
 endfunction()
 
@@ -20,15 +20,23 @@ mca_test_executable(test_mca test_elastic.cpp test_contact.cpp test_conservation
 mca_test_executable(test_tool test_tool.cpp)
 mca_test_executable(test_parallel test_parallel.cpp)
 mca_test_executable(test_force_styles test_force_styles.cpp)
+mca_test_executable(test_reliability test_reliability.cpp)
 
 find_program(MPIEXEC_EXE NAMES mpiexec mpirun REQUIRED)
 set(MPI_RUN ${MPIEXEC_EXE} --oversubscribe --allow-run-as-root)
 set(MCA_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   OMPI_MCA_btl_vader_single_copy_mechanism=none OMPI_MCA_rmaps_base_oversubscribe=1
-  OMP_NUM_THREADS=1 LAMMPS_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials)
+  OMP_NUM_THREADS=1 OMPI_MCA_mpi_yield_when_idle=1 LAMMPS_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials)
 
 add_test(NAME mca_unit COMMAND test_mca)
 add_test(NAME mca_tool COMMAND test_tool)
+add_test(NAME mca_restart COMMAND test_reliability --gtest_filter=Restart.*)
+if(NOT MCA_SANITIZE)
+  # memory growth is not measurable under ASan: its quarantine keeps every freed block (the
+  # FSW deck's equal-style variables allocate in LAMMPS's Variable each step); the pair and
+  # the fixes themselves allocate nothing in steady state (heaptrack, bench/README.md)
+  add_test(NAME mca_long_run COMMAND test_reliability --gtest_filter=LongRun.*)
+endif()
 add_test(NAME mca_parallel_np1 COMMAND test_parallel)
 add_test(NAME mca_parallel_np2 COMMAND ${MPI_RUN} -np 2 $<TARGET_FILE:test_parallel>)
 add_test(NAME mca_parallel_np4 COMMAND ${MPI_RUN} -np 4 $<TARGET_FILE:test_parallel>)
@@ -42,14 +50,61 @@ endforeach()
 # the Python module runs a deck
 find_package(Python3 COMPONENTS Interpreter)
 add_test(NAME mca_python COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_python.py)
-set_tests_properties(mca_python PROPERTIES ENVIRONMENT
-  "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MCA_REPO_DIR=${PROJECT_SOURCE_DIR}")
+set(_pyenv "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MCA_REPO_DIR=${PROJECT_SOURCE_DIR}")
+if(MCA_SANITIZE)
+  # python3 itself is not instrumented: the ASan runtime must be loaded first, and the
+  # interpreter's own allocations are not ours to leak-check
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+    OUTPUT_VARIABLE _asan OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND _pyenv "LD_PRELOAD=${_asan}" "ASAN_OPTIONS=detect_leaks=0")
+endif()
+set_tests_properties(mca_python PROPERTIES ENVIRONMENT "${_pyenv}")
 
 # the plugin in a plain LAMMPS (no MCA compiled in): plugin load and LAMMPS_PLUGIN_PATH
 if(MCA_PLAIN_LAMMPS AND MCA_BUILD_PLUGIN)
   add_test(NAME mca_plugin COMMAND ${CMAKE_COMMAND} -DLMP=${MCA_PLAIN_LMP} -DREF_LMP=$<TARGET_FILE:lmp>
     -DPLUGIN=$<TARGET_FILE:mcaplugin> -DREPO=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/plugin
     -P ${CMAKE_CURRENT_SOURCE_DIR}/plugin_test.cmake)
+endif()
+
+# fuzz harness of the material-file parser (clang++ with libFuzzer; tests/fuzz/README.md):
+# a short run in the suite, the long runs by hand
+if(MCA_FUZZ)
+  find_program(MCA_CLANGXX NAMES clang++ clang++-19 clang++-16 clang++-14)
+  set(_ok FALSE)
+  if(MCA_CLANGXX)
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp
+      "#include <cstdint>\n#include <cstddef>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t *, size_t) { return 0; }\n")
+    execute_process(COMMAND ${MCA_CLANGXX} -fsanitize=fuzzer,address,undefined
+      ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
+      RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+    if(_rc EQUAL 0)
+      set(_ok TRUE)
+    endif()
+  endif()
+  if(NOT _ok)
+    message(FATAL_ERROR "MCA: the fuzz harness needs clang++ with libFuzzer (Debian: apt-get "
+      "install clang libclang-rt-14-dev, or tools/mca deps); configure with -DMCA_FUZZ=OFF to "
+      "build without it")
+  endif()
+  include(ExternalProject)
+  ExternalProject_Add(mca-fuzz
+    SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz
+    BINARY_DIR ${CMAKE_CURRENT_BINARY_DIR}/fuzz
+    CMAKE_ARGS -DCMAKE_CXX_COMPILER=${MCA_CLANGXX} -DCMAKE_BUILD_TYPE=Release
+      -DLAMMPS_SOURCE_DIR=${LAMMPS_SOURCE_DIR} -DMCA_SOURCE_DIR=${PROJECT_SOURCE_DIR}/src/MCA
+      -DLAMMPS_LIBRARY=$<TARGET_FILE:lammps>
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON
+    DEPENDS lammps)
+  set(_fz ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
+  set(MCA_FUZZ_RUNS 200000 CACHE STRING "executions of the fuzz harness in the test suite")
+  add_test(NAME fuzz_material COMMAND sh -c "rm -rf corpus && mkdir corpus && exec ./fuzz_material \
+    -runs=${MCA_FUZZ_RUNS} -seed=1 -max_len=4096 -timeout=10 \
+    -dict=${CMAKE_CURRENT_SOURCE_DIR}/fuzz/material.dict corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus"
+    WORKING_DIRECTORY ${_fz})
+  set_tests_properties(fuzz_material PROPERTIES ENVIRONMENT
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0")
 endif()
 
 # the examples run as shipped and check themselves

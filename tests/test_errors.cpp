@@ -2,6 +2,7 @@
 // offending item (issue 3, "Bad input").
 #include "mca_test.h"
 
+#include "atom.h"
 #include "force.h"
 #include "pair.h"
 
@@ -15,7 +16,10 @@ using namespace mca_test;
 namespace {
 
 const double D = 1.0e-3;
-std::string elastic() { return repo_dir() + "/tests/data/elastic.mca"; }
+std::string elastic()
+{
+  return repo_dir() + "/tests/data/elastic.mca";
+}
 
 // the message of the first failing command of a deck, "" if none failed
 std::string deck_error(const std::string &deck)
@@ -36,18 +40,20 @@ const std::string run_deck = "fix 1 all nve/sphere\nfix 2 all enforce2d\ntimeste
 
 }    // namespace
 
-#define EXPECT_ERROR(deck, ...)                                                      \
-  do {                                                                               \
-    const std::string msg_ = deck_error(deck);                                       \
-    ASSERT_FALSE(msg_.empty()) << "expected an error";                               \
-    for (const std::string &want_ : {__VA_ARGS__})                                   \
-      EXPECT_NE(msg_.find(want_), std::string::npos) << "message: " << msg_;         \
+// MCA_TEST_PRINT_ERRORS=1 prints every message (the catalogue in doc/bad_input.rst)
+#define EXPECT_ERROR(deck, ...)                                                         \
+  do {                                                                                  \
+    const std::string msg_ = deck_error(deck);                                          \
+    if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg_.c_str()); \
+    ASSERT_FALSE(msg_.empty()) << "expected an error";                                  \
+    for (const std::string &want_ : {__VA_ARGS__})                                      \
+      EXPECT_NE(msg_.find(want_), std::string::npos) << "message: " << msg_;            \
   } while (0)
 
 TEST(BadInput, good_deck_runs)
 {
-  EXPECT_EQ(deck_error(good_block + "pair_style mca\npair_coeff * * " + elastic() +
-                       " NU33 NU33\n" + run_deck),
+  EXPECT_EQ(deck_error(good_block + "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n" +
+                       run_deck),
             "");
 }
 
@@ -55,7 +61,8 @@ TEST(BadInput, wrong_atom_style)
 {
   EXPECT_ERROR("units si\ndimension 2\nboundary s s p\natom_style atomic\nlattice hex 0.001\n"
                "region box block 0 4 0 4 -0.5 0.5\ncreate_box 2 box\ncreate_atoms 1 box\n"
-               "mass * 1.0\npair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\nrun 0",
+               "mass * 1.0\npair_style mca\npair_coeff * * " +
+                   elastic() + " NU33 NU33\nrun 0",
                "Pair style mca requires atom_style sphere");
 }
 
@@ -90,16 +97,18 @@ TEST(BadInput, unknown_material)
 
 TEST(BadInput, material_value_out_of_range)
 {
-  const std::string f = write_file("bad_nu.mca", "# DATE: 2026-12-13 UNITS: si\n"
-                                                 "material X\n E 7e10\n nu 0.6\n density 2700\nend\n");
+  const std::string f = write_file("bad_nu.mca",
+                                   "# DATE: 2026-12-13 UNITS: si\n"
+                                   "material X\n E 7e10\n nu 0.6\n density 2700\nend\n");
   EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + f + " X X\n", "material X",
                "nu = 0.6", "0 < nu < 0.5");
 }
 
 TEST(BadInput, material_file_wrong_units)
 {
-  const std::string f = write_file("bad_units.mca", "# DATE: 2026-12-13 UNITS: metal\n"
-                                                    "material X\n E 7e10\n nu 0.3\n density 2700\nend\n");
+  const std::string f = write_file("bad_units.mca",
+                                   "# DATE: 2026-12-13 UNITS: metal\n"
+                                   "material X\n E 7e10\n nu 0.3\n density 2700\nend\n");
   EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + f + " X X\n", "units");
 }
 
@@ -116,7 +125,8 @@ TEST(BadInput, overlapping_packing)
   EXPECT_ERROR(good_block + "set type 1 diameter 0.002\npair_style mca\npair_coeff * * " +
                    elastic() + " NU33 NU33\n" + run_deck,
                "cannot detect the packing", "18");
-  EXPECT_ERROR(good_block + "set type 1 diameter 0.002\npair_style mca packing hex\npair_coeff * * " +
+  EXPECT_ERROR(good_block +
+                   "set type 1 diameter 0.002\npair_style mca packing hex\npair_coeff * * " +
                    elastic() + " NU33 NU33\n" + run_deck,
                "automata overlap", "18");
 }
@@ -144,14 +154,18 @@ TEST(BadInput, timestep_beyond_stable_estimate)
 
 TEST(BadInput, missing_interface_when_materials_touch)
 {
-  const std::string f = write_file("no_ifc.mca", "# DATE: 2026-12-13 UNITS: si\n"
-                                                 "material A\n E 7e10\n nu 0.3\n density 2700\nend\n"
-                                                 "material B\n E 7e10\n nu 0.3\n density 2700\nend\n");
+  const std::string f = write_file("no_ifc.mca",
+                                   "# DATE: 2026-12-13 UNITS: si\n"
+                                   "material A\n E 7e10\n nu 0.3\n density 2700\nend\n"
+                                   "material B\n E 7e10\n nu 0.3\n density 2700\nend\n");
   // two halves of different materials pressed together: the first contact needs A B
-  EXPECT_ERROR(good_block + "region rup block INF INF 0.0025 INF INF INF units box\n"
-                   "set region rup type 2\npair_style mca packing hex\npair_coeff * * " + f +
+  EXPECT_ERROR(good_block +
+                   "region rup block INF INF 0.0025 INF INF INF units box\n"
+                   "set region rup type 2\npair_style mca packing hex\npair_coeff * * " +
+                   f +
                    " A B\nvariable vy atom -(y-0.0025)/abs(y-0.0025)\n"
-                   "velocity all set 0.0 v_vy NULL units box\n" + run_deck + "\nrun 100",
+                   "velocity all set 0.0 v_vy NULL units box\n" +
+                   run_deck + "\nrun 100",
                "no interface block", "A B");
 }
 
@@ -169,8 +183,9 @@ TEST(TimeStep, warning_above_safe_fraction_and_extract)
   const std::string log = std::string(MCA_BINARY_DIR) + "/dt_warning.log";
   Sim sim(MPI_COMM_SELF);
   // d / c_p = 1.614e-7 s for NU33 with d = 1 mm; 5e-8 s is 0.31 of it
-  sim.cmd("log " + log + "\n" + good_block + "pair_style mca\npair_coeff * * " + elastic() +
-          " NU33 NU33\nfix 1 all nve/sphere\nfix 2 all enforce2d\ntimestep 5.0e-8\nrun 0\nlog none");
+  sim.cmd(
+      "log " + log + "\n" + good_block + "pair_style mca\npair_coeff * * " + elastic() +
+      " NU33 NU33\nfix 1 all nve/sphere\nfix 2 all enforce2d\ntimestep 5.0e-8\nrun 0\nlog none");
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("WARNING: Pair style mca: timestep 5e-08 s is above 0.25 of the stable "
@@ -191,9 +206,10 @@ TEST(TimeStep, warning_above_safe_fraction_and_extract)
 // automata created after the first run would have no per-automaton state: a clear error
 TEST(BadInput, automata_added_after_first_run)
 {
-  EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n" +
-                   run_deck + "\ncreate_atoms 1 single 0.0025 0.0021 0.0 units box\nset type 1 diameter 0.001\nrun 0",
-               "automata were added after the first run", "create all automata before");
+  EXPECT_ERROR(
+      good_block + "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n" + run_deck +
+          "\ncreate_atoms 1 single 0.0025 0.0021 0.0 units box\nset type 1 diameter 0.001\nrun 0",
+      "automata were added after the first run", "create all automata before");
 }
 
 // fix mca/plasticity: bad keywords and values, a fix without the pair, two fixes
@@ -215,7 +231,8 @@ TEST(BadInput, fix_mca_plasticity)
   EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity yield\n", "yield needs a value");
   EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity strength 1\n",
                "unknown keyword strength", "valid: yield hardening curve_end");
-  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity\nfix q all mca/plasticity\n" + run_deck,
+  EXPECT_ERROR(good_block + pair + "fix p all mca/plasticity\nfix q all mca/plasticity\n" +
+                   run_deck,
                "only one such fix");
 }
 
@@ -226,7 +243,8 @@ TEST(BadInput, fix_mca_plasticity_group_warning)
   Sim sim(MPI_COMM_SELF);
   sim.cmd("log " + log + "\n" + good_block + "pair_style mca\npair_coeff * * " + repo_dir() +
           "/tests/data/plastic.mca BILIN BILIN\nregion half block INF 0.003 INF INF INF INF units "
-          "box\ngroup half region half\nfix p half mca/plasticity\n" + run_deck + "\nlog none");
+          "box\ngroup half region half\nfix p half mca/plasticity\n" +
+          run_deck + "\nlog none");
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("automata of plastic materials are outside group half; they stay elastic"),
@@ -239,7 +257,8 @@ TEST(BadInput, fix_mca_bond)
 {
   const std::string plastic = repo_dir() + "/tests/data/plastic.mca";
   const std::string pair = "pair_style mca\npair_coeff * * " + plastic + " FRAC FRAC\n";
-  EXPECT_ERROR(good_block + "pair_style zero 0.001\npair_coeff * *\nfix b all mca/bond\n" + run_deck,
+  EXPECT_ERROR(good_block + "pair_style zero 0.001\npair_coeff * *\nfix b all mca/bond\n" +
+                   run_deck,
                "Fix mca/bond requires pair_style mca");
   EXPECT_ERROR(good_block + pair + "fix b all mca/bond strength 1\n", "Fix mca/bond",
                "unknown keyword strength");
@@ -247,7 +266,8 @@ TEST(BadInput, fix_mca_bond)
                "group must be all");
   EXPECT_ERROR(good_block + pair + "fix b all mca/bond\nfix c all mca/bond\n" + run_deck,
                "Fix mca/bond", "only one such fix");
-  const std::string head = "# DATE: 2026-12-13 UNITS: si\nmaterial X\n E 7e10\n nu 0.3\n density 2700\n";
+  const std::string head =
+      "# DATE: 2026-12-13 UNITS: si\nmaterial X\n E 7e10\n nu 0.3\n density 2700\n";
   const struct {
     const char *name, *text, *want1, *want2;
   } cases[] = {
@@ -259,10 +279,12 @@ TEST(BadInput, fix_mca_bond)
        "valid: eps_max > 0"},
       {"bad_some.mca", " sigma_t 2e8\nend\n", "material X", "all of sigma_t, sigma_c, eps_max"},
       {"bad_smin.mca",
-       "end\ninterface X X\n sigma_link_min 6e8\n sigma_link_max 1.5e8\n W_min 3e7\n W_max 3e6\nend\n",
+       "end\ninterface X X\n sigma_link_min 6e8\n sigma_link_max 1.5e8\n W_min 3e7\n W_max "
+       "3e6\nend\n",
        "interface X X", "sigma_link_max = 150000000 must be >= sigma_link_min = 600000000"},
       {"bad_w.mca",
-       "end\ninterface X X\n sigma_link_min 1.5e8\n sigma_link_max 6e8\n W_min 3e6\n W_max 3e7\nend\n",
+       "end\ninterface X X\n sigma_link_min 1.5e8\n sigma_link_max 6e8\n W_min 3e6\n W_max "
+       "3e7\nend\n",
        "interface X X", "W_max = 30000000 must be <= W_min = 3000000"},
       {"bad_w0.mca",
        "end\ninterface X X\n sigma_link_min 1.5e8\n sigma_link_max 6e8\n W_min 0\n W_max 0\nend\n",
@@ -272,4 +294,75 @@ TEST(BadInput, fix_mca_bond)
     const std::string f = write_file(c.name, head + c.text);
     EXPECT_ERROR(good_block + "pair_style mca\npair_coeff * * " + f + " X X\n", c.want1, c.want2);
   }
+}
+
+// a NaN or infinity appearing during a run (here put into one automaton's velocity, or its
+// spin) ends the run at once with an error naming the automaton and the step
+TEST(BadInput, non_finite_state_during_run)
+{
+  for (const char *what : {"v", "omega"}) {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd(good_block + "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n" + run_deck +
+            "\nrun 10");
+    auto *lmp = sim.lmp;
+    const int i = lmp->atom->map(7);
+    ASSERT_GE(i, 0);
+    if (std::string(what) == "v")
+      lmp->atom->v[i][0] = std::nan("");
+    else
+      lmp->atom->omega[i][2] = HUGE_VAL;
+    const std::string msg = sim.error_of("run 5");
+    if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg.c_str());
+    EXPECT_NE(msg.find("automaton 7 has a non-finite state at step 11"), std::string::npos)
+        << what << ": " << msg;
+  }
+  // the same run without the fault goes on
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(good_block + "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n" + run_deck +
+          "\nrun 10\nrun 5");
+}
+
+// write_data keeps no pair history: a warning when links are live; a deck that continues
+// from the data file gets its links back from the initial-link rule (doc/pair_mca.rst)
+TEST(DataFile, write_data_warns_and_links_are_remade)
+{
+  const std::string log = std::string(MCA_BINARY_DIR) + "/write_data.log";
+  const std::string data = std::string(MCA_BINARY_DIR) + "/links.data";
+  const std::string pair = "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n";
+  double nlinks = 0.0;
+  {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd("log " + log + "\n" + good_block + pair +
+            "compute a all mca/atom nlink\n"
+            "compute n all reduce sum c_a\nthermo_style custom step c_n\n" +
+            run_deck + "\nrun 10\nwrite_data " + data + "\nlog none");
+    nlinks = sim.eval("c_n");
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("WARNING: Pair style mca: write_data keeps no pair history: the " +
+                        std::to_string(static_cast<long>(nlinks / 2)) + " live links"),
+              std::string::npos);
+    EXPECT_NE(text.find("use write_restart to keep them"), std::string::npos);
+  }
+  ASSERT_GT(nlinks, 0.0);
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(
+      "units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
+      "comm_modify vel yes\nread_data " +
+      data + "\n" + pair +
+      "compute a all mca/atom nlink\ncompute n all reduce sum c_a\nthermo_style custom step c_n\n" +
+      run_deck);
+  EXPECT_EQ(sim.eval("c_n"), nlinks);
+}
+
+// write_data before the first run (no links yet) says nothing
+TEST(DataFile, write_data_without_links_is_silent)
+{
+  const std::string log = std::string(MCA_BINARY_DIR) + "/write_data0.log";
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd("log " + log + "\n" + good_block + "pair_style mca\npair_coeff * * " + elastic() +
+          " NU33 NU33\nwrite_data " + std::string(MCA_BINARY_DIR) + "/nolinks.data\nlog none");
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("write_data keeps no pair history"), std::string::npos);
 }

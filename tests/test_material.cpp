@@ -66,27 +66,80 @@ TEST(MaterialFile, errors_name_block_key_and_range)
       {"material A\n E 1e9\n nu\n density 1\nend\n", "key 'nu' expects one value, got none"},
       {"material A\n E 1e9\n nu abc\n density 1\nend\n", "expects a number, got 'abc'"},
       {"material A\n E 1e9\n nu 0.3\n density 1\n", "not closed with 'end'"},
-      {"material A\n E 1e9\n nu 0.3\n density 1\nend\nmaterial A\n E 1e9\n nu 0.3\n density 1\nend\n",
+      {"material A\n E 1e9\n nu 0.3\n density 1\nend\nmaterial A\n E 1e9\n nu 0.3\n density "
+       "1\nend\n",
        "duplicate material 'A'"},
       {"material A\n E 1e9\n nu 0.3\n density 1\n hardening -1\nend\n", "hardening = -1"},
       {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0 1e8 0.1 0.9e8\nend\n",
        "curve stress must not decrease"},
-      {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0 1e8 0 2e8\nend\n", "curve eps_pl must increase"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0 1e8 0 2e8\nend\n",
+       "curve eps_pl must increase"},
       {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0 -1e8 0.1 2e8\nend\n", "valid: sigma > 0"},
       {"material A\n E 1e9\n nu 0.3\n density 1\n sigma_t 1e8\nend\n", "sigma_t, sigma_c, eps_max"},
       {"material A\n E 1e9\n nu 0.3\n density 1\n rigid maybe\nend\n", "expects yes or no"},
       {"", "no material block"},
       {"interface A B\n mu 0.3\nend\n", "unknown material 'A'"},
       {D16T + "interface D16T D16T\n mu -0.1\nend\n", "mu = -0.1 out of range"},
-      {D16T + "interface D16T D16T\n sigma_link_min 2e8\n sigma_link_max 1e8\n W_min 1\n W_max 1\nend\n",
+      {D16T +
+           "interface D16T D16T\n sigma_link_min 2e8\n sigma_link_max 1e8\n W_min 1\n W_max "
+           "1\nend\n",
        "sigma_link_max = 100000000 must be >= sigma_link_min"},
-      {D16T + "interface D16T D16T\n sigma_link_min 1e8\n sigma_link_max 2e8\n W_min 1\n W_max 2\nend\n",
+      {D16T +
+           "interface D16T D16T\n sigma_link_min 1e8\n sigma_link_max 2e8\n W_min 1\n W_max "
+           "2\nend\n",
        "W_max = 2 must be <= W_min = 1"},
       {D16T + "interface D16T D16T\n friction 0.3\nend\n", "unknown key 'friction'"},
       {D16T + "banana\n", "unknown keyword 'banana' outside a block"},
+      // every key out of range, or without its value (issue 8 catalogue, doc/bad_input.rst)
+      {"material A\n E 0\n nu 0.3\n density 1\nend\n", "E = 0 out of range (valid: E > 0 Pa)"},
+      {"material A\n E 1e9\n nu 0\n density 1\nend\n", "nu = 0 out of range (valid: 0 < nu < 0.5)"},
+      {"material A\n K 0\n G 1e9\n density 1\nend\n", "out of range (valid: K > 0, G > 0 Pa"},
+      {"material A\n K 1e9\n G -1e9\n density 1\nend\n", "out of range (valid: K > 0, G > 0 Pa"},
+      {"material A\n K 1e9\n G 1e9\nend\n", "density = 0 missing or out of range"},
+      {"material A\n E 1e9\n nu 0.3\n density -5\nend\n", "density = -5 missing or out of range"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n yield -1\nend\n",
+       "yield = -1 out of range (valid: yield > 0 Pa, or omit for elastic)"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n yield 1e8\n curve 0 1e8 0.1 2e8\nend\n",
+       "give either 'yield'/'hardening' or 'curve'"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0.1 1e8 0.2 2e8\nend\n",
+       "curve must start at eps_pl = 0"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n curve 0 1e8 0.1\nend\n",
+       "key 'curve' expects pairs 'eps_pl sigma', at least two"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n sigma_t 1e8\n sigma_c 0\n eps_max 0.1\nend\n",
+       "sigma_c = 0 out of range (valid: sigma_c > 0 Pa)"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n eps_max -0.1\nend\n",
+       "eps_max = -0.1 out of range (valid: eps_max > 0)"},
+      {"material A\n E 1e999\n nu 0.3\n density 1\nend\n",
+       "key 'E' value 1e999 is beyond the range"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n E\nend\n", "key 'E' expects one value, got none"},
+      {"material A\n E 1e9 2e9\n nu 0.3\n density 1\nend\n", "key 'E' expects one value, got 2"},
+      {"material A\n E 1e9\n nu 0.3\n density\nend\n", "key 'density' expects one value, got none"},
+      {"material\n", "'material' expects one name"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\nend 1\n", "'end' takes no value"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\nmaterial B\n",
+       "block not closed with 'end' before 'material'"},
+      {D16T + "interface D16T\n mu 0.3\nend\n", "'interface' expects two material names"},
+      {D16T + "interface D16T D16T\n mu 0.3\nend\ninterface D16T D16T\n mu 0.2\nend\n",
+       "duplicate interface 'D16T D16T'"},
+      {D16T + "interface D16T D16T\n eta -1\nend\n",
+       "eta = -1 out of range (valid: eta >= 0 Pa s/m)"},
+      {D16T + "interface D16T D16T\n mu\nend\n", "key 'mu' expects one value, got none"},
+      {D16T +
+           "interface D16T D16T\n sigma_link_min 0\n sigma_link_max 1e8\n W_min 2\n W_max 1\nend\n",
+       "sigma_link_min = 0 out of range (valid: > 0 Pa)"},
+      {D16T +
+           "interface D16T D16T\n sigma_link_min 1e8\n sigma_link_max 2e8\n W_min 0\n W_max "
+           "0\nend\n",
+       "W_min = 0, W_max = 0 out of range (valid: > 0 J/m^3)"},
+      {D16T + "interface D16T D16T\n sigma_link_min 1e8\nend\n",
+       "sigma_link_max = 0 must be >= sigma_link_min = 100000000"},
+      {D16T + "interface D16T D16T\n link_initial sometimes\nend\n",
+       "key 'link_initial' expects yes or no, got 'sometimes'"},
+      {D16T + "interface D16T D16T\n curve 0 1 1 2\nend\n", "unknown key 'curve'"},
   };
   for (const auto &c : cases) {
     const std::string msg = parse_error(c.text);
+    if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg.c_str());
     EXPECT_NE(msg.find(c.want), std::string::npos) << "input:\n" << c.text << "message: " << msg;
   }
 }

@@ -29,20 +29,29 @@ std::string deck(int dim, bool newton, bool plastic = false, bool bond = false)
   }
   s += "set region rup type 2\n"
        "neighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
-       "pair_style mca\npair_coeff * * " + repo_dir() +
-      (bond      ? "/tests/data/plastic.mca WELD WELD\nfix pl all mca/plasticity\nfix bd all mca/bond\n"
-       : plastic ? "/tests/data/plastic.mca BILIN BILIN\nfix pl all mca/plasticity\n"
-                 : "/tests/data/elastic.mca NU33 NU33\n") +
-       "fix 1 all nve/sphere\ntimestep 1.0e-8\n"
-       "variable vx atom 1000.0+0.4*sin(id*0.7)" +
-      std::string(bond ? "+2.0e4*(y-${ymid})" : "") + "\n"
-       "variable vy atom " + std::string(bond ? "-80.0" : plastic ? "-40.0" : "-0.5") +
+       "pair_style mca\npair_coeff * * " +
+      repo_dir() +
+      (bond ? "/tests/data/plastic.mca WELD WELD\nfix pl all mca/plasticity\nfix bd all mca/bond\n"
+           : plastic ? "/tests/data/plastic.mca BILIN BILIN\nfix pl all mca/plasticity\n"
+                     : "/tests/data/elastic.mca NU33 NU33\n") +
+      "fix 1 all nve/sphere\ntimestep 1.0e-8\n"
+      "variable vx atom 1000.0+0.4*sin(id*0.7)" +
+      std::string(bond ? "+2.0e4*(y-${ymid})" : "") +
+      "\n"
+      "variable vy atom " +
+      std::string(bond          ? "-80.0"
+                      : plastic ? "-40.0"
+                                : "-0.5") +
       "*(y-${ymid})/abs(y-${ymid}+1e-9)+0.3*cos(id*1.3)\n"
-       "variable vz atom " + std::string(dim == 2 ? "0.0" : "0.3*sin(id*2.1)") + "\n"
-       "velocity all set v_vx v_vy " + std::string(dim == 2 ? "NULL" : "v_vz") + " units box\n"
-       "compute s all mca/atom sxx syy szz sxy nlink ncontact\n"
-       "compute e all mca/atom epl wpl\n"
-       "thermo_modify lost error\n";
+      "variable vz atom " +
+      std::string(dim == 2 ? "0.0" : "0.3*sin(id*2.1)") +
+      "\n"
+      "velocity all set v_vx v_vy " +
+      std::string(dim == 2 ? "NULL" : "v_vz") +
+      " units box\n"
+      "compute s all mca/atom sxx syy szz sxy nlink ncontact\n"
+      "compute e all mca/atom epl wpl\n"
+      "thermo_modify lost error\n";
   if (dim == 2) s += "fix 2 all enforce2d\n";
   return s;
 }
@@ -90,8 +99,10 @@ Diff compare(const State &a, const State &b)
     d.v = std::max(d.v, std::fabs(a.v[k] - b.v[k]));
   }
   for (size_t k = 0; k < a.s.size(); k++) {
-    if (k % 6 < 4) d.s = std::max(d.s, std::fabs(a.s[k] - b.s[k]) / smax);
-    else d.counts += (a.s[k] != b.s[k]);
+    if (k % 6 < 4)
+      d.s = std::max(d.s, std::fabs(a.s[k] - b.s[k]) / smax);
+    else
+      d.counts += (a.s[k] != b.s[k]);
   }
   double emax = 0;
   for (size_t k = 0; k < a.e.size(); k++) emax = std::max(emax, std::fabs(a.e[k]));
@@ -117,9 +128,10 @@ void expect_same(const State &ref, const State &got, const std::string &what)
   ASSERT_EQ(ref.links.size(), got.links.size()) << what;
   for (size_t k = 0; k < ref.links.size(); k++) EXPECT_EQ(ref.links[k], got.links[k]) << what;
   if (!ref.links.empty())
-    std::printf("[ %s ] links broken %.0f, formed %.0f, linked now %.0f (reference %.0f %.0f %.0f)\n",
-                what.c_str(), got.links[0], got.links[1], got.links[2], ref.links[0],
-                ref.links[1], ref.links[2]);
+    std::printf(
+        "[ %s ] links broken %.0f, formed %.0f, linked now %.0f (reference %.0f %.0f %.0f)\n",
+        what.c_str(), got.links[0], got.links[1], got.links[2], ref.links[0], ref.links[1],
+        ref.links[2]);
 }
 
 const int NSTEPS = 300;
@@ -156,7 +168,8 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
       EXPECT_GT(epl, 1.0e-4);
     }
     if (bond) {    // and links that break and form
-      std::printf("[ %dD bonds ] broken %.0f, formed %.0f\n", dim, ref[1].links[0], ref[1].links[1]);
+      std::printf("[ %dD bonds ] broken %.0f, formed %.0f\n", dim, ref[1].links[0],
+                  ref[1].links[1]);
       EXPECT_GT(ref[1].links[0], 0.0);
       EXPECT_GT(ref[1].links[1], 0.0);
     }
@@ -175,8 +188,13 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
       });
       if (world_rank() == 0)
         for (int k = 0; k < 2; k++)
-          expect_same(ref[k], got[k], std::to_string(dim) + (bond ? "D bonds" : plastic ? "D plastic" : "D") + " np " + std::to_string(n) + " newton " +
-                                          (newton ? "on" : "off") + (k ? " step 300" : " step 100"));
+          expect_same(ref[k], got[k],
+                      std::to_string(dim) +
+                          (bond          ? "D bonds"
+                               : plastic ? "D plastic"
+                                         : "D") +
+                          " np " + std::to_string(n) + " newton " + (newton ? "on" : "off") +
+                          (k ? " step 300" : " step 100"));
     }
   }
 }
@@ -186,44 +204,56 @@ TEST_P(Parallel, V10_restart_equals_continuous_run)
   const int dim = GetParam() % 10;
   const bool plastic = GetParam() > 10, bond = GetParam() > 20;
   const int n = world_size();
-  const std::string file = std::string(MCA_BINARY_DIR) + "/v10_" + std::to_string(GetParam()) + "d_np" +
-      std::to_string(n) + ".restart";
+  const std::string file = std::string(MCA_BINARY_DIR) + "/v10_" + std::to_string(GetParam()) +
+      "d_np" + std::to_string(n) + ".restart";
   State cont, restarted;
   on_ranks(n, [&](MPI_Comm comm) {
     Sim sim(comm);
-    sim.cmd(deck(dim, true, plastic, bond) + "run " + std::to_string(NSTEPS / 2) + "\nwrite_restart " + file +
-            "\nrun " + std::to_string(NSTEPS / 2));
+    sim.cmd(deck(dim, true, plastic, bond) + "run " + std::to_string(NSTEPS / 2) +
+            "\nwrite_restart " + file + "\nrun " + std::to_string(NSTEPS / 2));
     cont = snapshot(sim);
   });
   on_ranks(n, [&](MPI_Comm comm) {
     Sim sim(comm);
-    sim.cmd("read_restart " + file + "\nneighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
+    sim.cmd("read_restart " + file +
+            "\nneighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
             "fix 1 all nve/sphere\ncompute s all mca/atom sxx syy szz sxy nlink ncontact\n"
-            "compute e all mca/atom epl wpl\n" + std::string(plastic ? "fix pl all mca/plasticity\n" : "") +
+            "compute e all mca/atom epl wpl\n" +
+            std::string(plastic ? "fix pl all mca/plasticity\n" : "") +
             std::string(bond ? "fix bd all mca/bond\n" : "") +
-            std::string(dim == 2 ? "fix 2 all enforce2d\n" : "") + "run " + std::to_string(NSTEPS / 2));
+            std::string(dim == 2 ? "fix 2 all enforce2d\n" : "") + "run " +
+            std::to_string(NSTEPS / 2));
     restarted = snapshot(sim);
   });
   if (world_rank() == 0)
-    expect_same(cont, restarted, std::to_string(dim) + (bond ? "D bonds" : plastic ? "D plastic" : "D") + " restart np " + std::to_string(n));
+    expect_same(cont, restarted,
+                std::to_string(dim) +
+                    (bond          ? "D bonds"
+                         : plastic ? "D plastic"
+                                   : "D") +
+                    " restart np " + std::to_string(n));
 }
 
 INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13, 22, 23));
 
 // the quick FSW deck (examples/fsw/in.fsw), shortened: stages 1-2 of 1 and 0.5 wave
-// transits and a 0.1 mm weld; 1, 2 and 4 ranks (newton on) give the same link counts and
-// positions within round-off (the tool spans ranks)
+// transits and a 0.1 mm weld; 1, 2 and 4 ranks, newton on and off, give the same link
+// counts and positions within round-off (the tool spans ranks)
 TEST(ParallelFSW, quick_deck_link_counts_and_positions)
 {
   const std::string work = std::string(MCA_BINARY_DIR) + "/fsw_parallel";
-  auto run = [&](int n, State &st, double *links) {
+  auto run = [&](int n, State &st, double *links, bool newton = true) {
     on_ranks(n, [&](MPI_Comm comm) {
       Sim sim(comm);
-      sim.cmd("shell mkdir -p " + work + "/np" + std::to_string(n) + "\n"
+      const std::string out = work + "/np" + std::to_string(n) + (newton ? "" : "_off");
+      sim.cmd("shell mkdir -p " + out + "\nnewton " + (newton ? "on" : "off") +
+              "\n"
               "variable quick index 1\nvariable t1 index 1\nvariable t2 index 0.5\n"
-              "variable travel index 0.1e-3\nvariable out index " + work + "/np" + std::to_string(n) +
-              "\nvariable pot index " + repo_dir() + "/potentials/duralumin.mca\n"
-              "include " + repo_dir() + "/examples/fsw/in.fsw");
+              "variable travel index 0.1e-3\nvariable out index " +
+              out + "\nvariable pot index " + repo_dir() +
+              "/potentials/duralumin.mca\n"
+              "include " +
+              repo_dir() + "/examples/fsw/in.fsw");
       st.x = sim.gather("x", 3);
       st.v = sim.gather("v", 3);
       links[0] = sim.eval("f_bond[3]");
@@ -240,19 +270,84 @@ TEST(ParallelFSW, quick_deck_link_counts_and_positions)
                 lref[0], lref[1], lref[2], lref[3]);
     EXPECT_GT(lref[0] + lref[1], 0.0);    // the weld has started: links change
   }
-  for (int n : {2, 4}) {
+  for (int n : {1, 2, 4})
+    for (bool newton : {true, false}) {
+      if (n > world_size() || (n == 1 && newton)) continue;
+      State got;
+      double l[4];
+      run(n, got, l, newton);
+      if (world_rank() != 0) continue;
+      double dx = 0.0;
+      for (size_t k = 0; k < ref.x.size(); k++) dx = std::max(dx, std::fabs(ref.x[k] - got.x[k]));
+      std::printf("[ FSW np %d newton %s ] links broken %.0f, formed %.0f, linked %.0f, tool Fx "
+                  "%.6g N; max |dx| vs np 1 newton on %.2e m\n",
+                  n, newton ? "on" : "off", l[0], l[1], l[2], l[3], dx);
+      for (int k = 0; k < 3; k++) EXPECT_EQ(l[k], lref[k]) << "np " << n;
+      EXPECT_LT(dx, 1.0e-12);
+      EXPECT_NEAR(l[3], lref[3], 1.0e-6 * std::fabs(lref[3]) + 1.0e-9);
+    }
+}
+
+// Automata that cross rank boundaries many times: a linked 2D block flying diagonally through
+// a periodic box, ten boundary crossings per automaton on a 2 x 2 rank grid. None is lost
+// (thermo_modify lost error), every link survives the migrations, the block moves rigidly
+// (displacement = v t for every automaton), and 1, 2 and 4 ranks agree.
+TEST(Migration, block_crossing_rank_boundaries_keeps_atoms_and_links)
+{
+  const double vx = 2000.0, vy = 1500.0, dt = 1.0e-8;
+  const int nsteps = 5000;    // 0.1 m in x: five times across the 20 mm box
+  auto run = [&](int n, std::vector<double> &disp, double *out) {
+    on_ranks(n, [&](MPI_Comm comm) {
+      Sim sim(comm);
+      sim.cmd("units si\ndimension 2\nboundary p p p\natom_style sphere\natom_modify map array\n"
+              "comm_modify vel yes\nlattice hex 0.001\nregion box block 0 20 0 12 -0.5 0.5\n"
+              "create_box 1 box\nregion blk block 4 12 3 8 INF INF\ncreate_atoms 1 region blk\n"
+              "reset_atoms id sort yes\nset type 1 diameter 0.001\n"
+              "neighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
+              "pair_style mca\npair_coeff * * " +
+              repo_dir() +
+              "/tests/data/elastic.mca NU33\n"
+              "fix 1 all nve/sphere\nfix 2 all enforce2d\ntimestep " +
+              num(dt) +
+              "\n"
+              "velocity all set " +
+              num(vx) + " " + num(vy) +
+              " 0.0 units box\n"
+              "compute a all mca/atom nlink\ncompute nl all reduce sum c_a\n"
+              "compute d all displace/atom\nthermo_modify lost error\n"
+              "thermo_style custom step c_nl atoms\nrun 0\nvariable nl0 equal $(c_nl)\n"
+              "run " +
+              std::to_string(nsteps));
+      disp = sim.gather("c_d", 4);
+      out[0] = sim.eval("v_nl0");
+      out[1] = sim.eval("c_nl");
+      out[2] = static_cast<double>(lammps_get_natoms(sim.lmp));
+      out[3] = sim.eval("count(all)");
+    });
+  };
+  std::vector<double> ref;
+  double r[4];
+  run(1, ref, r);
+  const double t = nsteps * dt;
+  for (int n : {1, 2, 4}) {
     if (n > world_size()) continue;
-    State got;
-    double l[4];
-    run(n, got, l);
+    std::vector<double> got;
+    double o[4];
+    run(n, got, o);
     if (world_rank() != 0) continue;
-    double dx = 0.0;
-    for (size_t k = 0; k < ref.x.size(); k++) dx = std::max(dx, std::fabs(ref.x[k] - got.x[k]));
-    std::printf("[ FSW np %d ] links broken %.0f, formed %.0f, linked %.0f, tool Fx %.6g N; max "
-                "|dx| vs np 1 %.2e m\n",
-                n, l[0], l[1], l[2], l[3], dx);
-    for (int k = 0; k < 3; k++) EXPECT_EQ(l[k], lref[k]) << "np " << n;
-    EXPECT_LT(dx, 1.0e-12);
-    EXPECT_NEAR(l[3], lref[3], 1.0e-6 * std::fabs(lref[3]) + 1.0e-9);
+    double dev = 0.0, dref = 0.0;
+    for (size_t k = 0; k < got.size(); k += 4) {
+      dev = std::max(dev, std::hypot(got[k] - vx * t, got[k + 1] - vy * t));
+      dref = std::max(dref, std::fabs(got[k] - ref[k]) + std::fabs(got[k + 1] - ref[k + 1]));
+    }
+    std::printf("[ migration np %d ] %.0f automata, links %.0f -> %.0f, travelled %.3g m; max "
+                "|disp - v t| %.2e m, max |disp - disp(np 1)| %.2e m\n",
+                n, o[2], o[0] / 2, o[1] / 2, vx * t, dev, dref);
+    EXPECT_EQ(o[2], r[2]);
+    EXPECT_EQ(o[3], r[2]);
+    EXPECT_GT(o[0], 0.0);
+    EXPECT_EQ(o[1], o[0]);      // no link lost in the migrations
+    EXPECT_LT(dev, 1.0e-12);    // rigid translation (d = 1e-3 m)
+    EXPECT_LT(dref, 1.0e-12);
   }
 }

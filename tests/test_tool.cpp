@@ -350,6 +350,7 @@ TEST(BadInput, rigid_tool_and_porosity)
   for (const auto &c : cases) {
     Sim sim(MPI_COMM_SELF);
     const std::string msg = sim.error_of(c.deck);
+    if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg.c_str());
     EXPECT_NE(msg.find(c.want), std::string::npos) << c.deck << "\n -> " << msg;
   }
 }

@@ -44,39 +44,54 @@ namespace MCA_NS {
   // |x_mid| is taken to first order; n_mid and the arms use the same value, so the
   // rigid-motion identities hold exactly (|n_mid| = 1 + O(dt^2)).
   template <int D>
-  inline double mid_step_normal(const double *dx, double r, const double *dv, double dt, double *nm)
+  inline double mid_step_length(const double *dx, double r, const double *dv, double dt)
   {
-    const double rm = r - 0.5 * dt * dot<D>(dv, dx) / r;
-    const double rminv = 1.0 / rm;
+    return r - 0.5 * dt * dot<D>(dv, dx) / r;
+  }
+  template <int D>
+  inline void mid_step_direction(const double *dx, const double *dv, double dt, double rminv,
+                                 double *nm)
+  {
     for (int d = 0; d < D; ++d) nm[d] = (dx[d] - 0.5 * dt * dv[d]) * rminv;
     if (D == 2) nm[2] = 0.0;
+  }
+  template <int D>
+  inline double mid_step_normal(const double *dx, double r, const double *dv, double dt, double *nm)
+  {
+    const double rm = mid_step_length<D>(dx, r, dv, dt);
+    mid_step_direction<D>(dx, dv, dt, 1.0 / rm, nm);
     return rm;
   }
 
-  // eq. (5): elongation increment dr = (v_b - v_a).n_mid dt (the kinematic pass needs no more)
+  // eq. (5): elongation increment dr = (v_b - v_a).n_mid dt (the kinematic pass needs no more);
+  // also gives the mid-step length rm and 1/rm, which pair_kinematics_mid reuses
   template <int D>
   inline double elongation(const double *dx, double r, const double *va, const double *vb,
-                           double dt)
+                           double dt, double &rm, double &rminv)
   {
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     double nm[3];
-    mid_step_normal<D>(dx, r, dv, dt, nm);
+    rm = mid_step_length<D>(dx, r, dv, dt);
+    rminv = 1.0 / rm;
+    mid_step_direction<D>(dx, dv, dt, rminv, nm);
     return dot<D>(dv, nm) * dt;
   }
 
   // eqs. (5)-(6): dr, and the tangential increment from the contact-point velocity
   //   v_t = (v_b - v_a)_t - (q_a w_a + q_b w_b) x n
-  // pa, pb: unscaled contact arms d/2 (1 + eps) of a and b
+  // pa, pb: unscaled contact arms d/2 (1 + eps) of a and b; rm, rminv: the mid-step length
+  // and its reciprocal (from elongation(), same step)
   template <int D>
-  inline void pair_kinematics(const double *dx, double r, const double *va, const double *vb,
-                              const double *wa, const double *wb, double pa, double pb, double dt,
-                              PairKinematics &k)
+  inline void pair_kinematics_mid(const double *dx, double r, double rm, double rminv,
+                                  const double *va, const double *vb, const double *wa,
+                                  const double *wb, double pa, double pb, double dt,
+                                  PairKinematics &k)
   {
     const double rinv = 1.0 / r;
     for (int d = 0; d < 3; ++d) k.n[d] = (D == 3 || d < 2) ? dx[d] * rinv : 0.0;
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     double nm[3];
-    const double rm = mid_step_normal<D>(dx, r, dv, dt, nm);
+    mid_step_direction<D>(dx, dv, dt, rminv, nm);
     const double s = rm / (pa + pb);
     const double qa = pa * s, qb = pb * s;
     const double vn = dot<D>(dv, nm);
@@ -100,6 +115,17 @@ namespace MCA_NS {
       k.dl[d] = k.vt[d] * dt;
     }
     k.dr = vn * dt;
+  }
+
+  // the same from the positions and velocities alone (tests, single pairs)
+  template <int D>
+  inline void pair_kinematics(const double *dx, double r, const double *va, const double *vb,
+                              const double *wa, const double *wb, double pa, double pb, double dt,
+                              PairKinematics &k)
+  {
+    const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
+    const double rm = mid_step_length<D>(dx, r, dv, dt);
+    pair_kinematics_mid<D>(dx, r, rm, 1.0 / rm, va, vb, wa, wb, pa, pb, dt, k);
   }
 
   // Pair stiffness and weights of eqs. (5)-(6), a = 2G, d = diameter:

@@ -11,6 +11,7 @@
 #include "utils.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -45,8 +46,12 @@ double number(const std::string &word, const std::string &where, const std::stri
 {
   if (!utils::is_double(word))
     error->all(FLERR, "{}: key '{}' expects a number, got '{}'", where, key, word);
-  double v = std::stod(word);
-  if (!std::isfinite(v)) error->all(FLERR, "{}: key '{}' is not finite", where, key);
+  // strtod, not std::stod: a value beyond the double range (1e999, 1e-999) must give this
+  // error, not an uncaught std::out_of_range (the fuzz harness, tests/fuzz, checks it)
+  // (an underflow gives 0 or a denormal, which the range checks then judge)
+  const double v = std::strtod(word.c_str(), nullptr);
+  if (!std::isfinite(v))
+    error->all(FLERR, "{}: key '{}' value {} is beyond the range of a double", where, key, word);
   return v;
 }
 
@@ -114,6 +119,9 @@ void MaterialFile::parse(const std::string &text, const std::string &filename)
           mat.G = mat.E / (2.0 * (1.0 + mat.nu));
           mat.K = mat.E / (3.0 * (1.0 - 2.0 * mat.nu));
         } else {
+          if (!(mat.K > 0.0 && mat.G > 0.0))
+            error->all(FLERR, "{}: K = {}, G = {} out of range (valid: K > 0, G > 0 Pa)", where,
+                       mat.K, mat.G);
           mat.E = 9.0 * mat.K * mat.G / (3.0 * mat.K + mat.G);
           mat.nu = (3.0 * mat.K - 2.0 * mat.G) / (2.0 * (3.0 * mat.K + mat.G));
         }

@@ -26,6 +26,7 @@
 #include "fix_neigh_history.h"
 #include "fix_store_atom.h"
 #include "force.h"
+#include "input.h"
 #include "mca_kernel.h"
 #include "memory.h"
 #include "modify.h"
@@ -325,6 +326,7 @@ void PairMCA::init_style()
   for (int t = 1; t <= ntypes; t++) rall = MAX(rall, maxrad[t]);
   for (int t = 1; t <= ntypes; t++)
     if (maxrad[t] == 0.0) maxrad[t] = rall;    // a type without atoms (yet)
+  set_law_table(dmin_all);
 
   // per-pair history and per-automaton store, with fixed IDs (restart matching)
   if (!fix_history) {
@@ -341,6 +343,8 @@ void PairMCA::init_style()
                "Pair style mca: {} automata were added after the first run ({} then, {} now); "
                "create all automata before the first run",
                atom->natoms - natoms_linked, natoms_linked, atom->natoms);
+  if (links_made && fix_store && input->command && strcmp(input->command, "write_data") == 0)
+    warn_data_file_drops_links();
   if (!fix_store) {
     fix_store = dynamic_cast<FixStoreAtom *>(
         modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", STORE_ID, (int) NSTORE)));
@@ -385,6 +389,47 @@ void PairMCA::init_style()
                      dt, SAFE_DT_FRACTION, dt_stable_estimate);
     dt_reported = dt;
   }
+}
+
+/* ----------------------------------------------------------------------
+   eqs. (5)-(6): when every type has one radius (the usual packing), the pair law of each
+   type pair is a table lookup instead of a division per pair and step (same arithmetic,
+   same results). fix adapt may change radii during a run: then no table.
+------------------------------------------------------------------------- */
+
+void PairMCA::set_law_table(const std::vector<double> &dmin_all)
+{
+  const int ntypes = atom->ntypes;
+  uniform_radius = modify->get_fix_by_style("^adapt").empty();
+  for (int t = 1; t <= ntypes; t++)
+    if (dmin_all[t] < BIG_SIZE && dmin_all[t] != 2.0 * maxrad[t]) uniform_radius = false;
+  law_stride = ntypes + 1;
+  law_tab.assign(static_cast<size_t>(law_stride) * law_stride, PairLaw{0.0, 0.0, 0.0});
+  if (!uniform_radius) return;
+  for (int ta = 1; ta <= ntypes; ta++)
+    for (int tb = 1; tb <= ntypes; tb++)
+      law_tab[ta * law_stride + tb] =
+          pair_law(twoG[ta], twoG[tb], 2.0 * maxrad[ta], 2.0 * maxrad[tb]);
+}
+
+/* ----------------------------------------------------------------------
+   write_data (which inits the system first) keeps atoms but no pair history: say so when
+   links exist, and how a deck continues from the file (doc/pair_mca.rst, Restart)
+------------------------------------------------------------------------- */
+
+void PairMCA::warn_data_file_drops_links()
+{
+  double **s = fix_store->astore;
+  double mine = 0.0, all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) mine += s[i][S_NLINK];
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me == 0 && all > 0.0)
+    error->warning(FLERR,
+                   "Pair style mca: write_data keeps no pair history: the {:.0f} live links, "
+                   "their damage and the contact tractions are not in the data file (a run read "
+                   "from it re-makes links by the initial-link rule); use write_restart to keep "
+                   "them",
+                   all / 2.0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -607,7 +652,14 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
   double **firsthist = fix_history->firstvalue;
 
   for (int i = 0; i < nall; i++) dtheta[i] = 0.0;
-  active.clear();    // keeps its capacity: no allocation in steady state
+  // the active pairs are written in place (no push_back: building the record on the stack
+  // and copying it stalled on store forwarding); the array only grows, so there is no
+  // allocation in steady state
+  size_t maxpairs = 0;
+  for (int ii = 0; ii < list->inum; ii++) maxpairs += list->numneigh[list->ilist[ii]];
+  if (active.size() < maxpairs) active.resize(maxpairs + maxpairs / 8);
+  ActivePair *ap = active.data();
+  nactive = 0;
 
   const double tol2 = (1.0 + link_tol) * (1.0 + link_tol);
 
@@ -655,7 +707,14 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
                      mat[MAX(type2mat[itype], type2mat[jtype])].name);
       }
       const double r = std::sqrt(rsq);
-      active.push_back({h, a, b, r, {dx[0], dx[1], dx[2]}});
+      ActivePair &p = ap[nactive++];
+      p.h = h;
+      p.a = a;
+      p.b = b;
+      p.r = r;
+      p.dx[0] = dx[0];
+      p.dx[1] = dx[1];
+      p.dx[2] = dx[2];
       if (!update_state) continue;
 
       // d theta = tr de: the tangential part of de (7) has no trace, so the elongation
@@ -663,7 +722,7 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
       double qa, qb;
       contact_arms(h, radius[a], radius[b], r, qa, qb);
       // S0 / r0 = face r0
-      const double w = cell.face * r0 * elongation<D>(dx, r, v[a], v[b], dt);
+      const double w = cell.face * r0 * elongation<D>(dx, r, v[a], v[b], dt, p.rm, p.rminv);
       dtheta[a] += w * qa * invvol[a];
       dtheta[b] += w * qb * invvol[b];
     }
@@ -703,8 +762,8 @@ template <int D> void PairMCA::increment_pair(const ActivePair &p, PairKinematic
   const bool linked = klink > 0.0, contact = klink < 1.0;
   const double dt = update->dt;
 
-  pair_kinematics<D>(p.dx, p.r, v[a], v[b], omega[a], omega[b], ra * (1.0 + h[H_EPSA]),
-                     rb * (1.0 + h[H_EPSB]), dt, kin);
+  pair_kinematics_mid<D>(p.dx, p.r, p.rm, p.rminv, v[a], v[b], omega[a], omega[b],
+                         ra * (1.0 + h[H_EPSA]), rb * (1.0 + h[H_EPSB]), dt, kin);
   // eq. (6), 3D: tau follows the contact plane and the pair's spin about n. (2D keeps
   // tau as its component along t = z x n, which turns with the pair by itself.)
   if (D == 3) {
@@ -716,7 +775,7 @@ template <int D> void PairMCA::increment_pair(const ActivePair &p, PairKinematic
   }
 
   // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
-  const PairLaw law = pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
+  const PairLaw law = law_of(ta, tb, ra, rb);
   const double Ba = lam[ta] * dtheta[a], Bb = lam[tb] * dtheta[b];
   const double dsig = normal_increment(law, kin.dr, Ba, Bb);
   h[H_EPSA] += strain_share(dsig, Ba, inv2G[ta]);
@@ -872,9 +931,9 @@ template <int D> void PairMCA::increment_pass()
   if (strain_wanted)
     for (int i = 0; i < nall; i++)
       for (int k = 0; k < 6; k++) de[i][k] = 0.0;
-  if (kins.size() < active.size()) kins.resize(active.size());
+  if (kins.size() < nactive) kins.resize(active.size());
 
-  const size_t np = active.size();
+  const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
     const ActivePair &p = active[k];
     PairKinematics &kin = kins[k];
@@ -952,7 +1011,7 @@ template <int D, bool STAGED> void PairMCA::force_pass(bool update_state)
       for (int k = 0; k < 6; k++) de[i][k] = 0.0;
   PairKinematics kin_fused;
 
-  const size_t np = active.size();
+  const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
     const ActivePair &p = active[k];
     const int a = p.a, b = p.b;
@@ -1011,7 +1070,7 @@ template <int D, bool STAGED> void PairMCA::force_pass(bool update_state)
       // stored elastic energy of the pair's springs: the stored sigma less its mean-stress
       // part sigma_B (the volumetric energy is the automata's, see finish_atoms)
       const int ta = type[a], tb = type[b];
-      const PairLaw law = pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
+      const PairLaw law = law_of(ta, tb, ra, rb);
       const double sigma = h[H_SIGMA];
       const double sB = law.wa * lam[ta] * theta[a] + law.wb * lam[tb] * theta[b];
       const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
@@ -1060,6 +1119,7 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
       stress[i][4] = stress[i][5] = 0.0;
     }
     for (int k = 0; k < 6; k++) si[k] = stress[i][k];
+    if (!finite_state(si, theta[i], atom->x[i])) non_finite(i);
     if (strain_wanted && update_state) s[i][S_EPSEQ] += equivalent_strain(de[i]);
     s[i][S_NLINK] = counts[i][0];
     s[i][S_NCONTACT] = counts[i][1];
@@ -1073,6 +1133,35 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
       if (eflag_atom) eatom[i] += e;
     }
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+/* ----------------------------------------------------------------------
+   a non-finite position, stress or volumetric strain ends the run at once, naming the
+   automaton and the step (a NaN would otherwise spread through the pairs silently)
+------------------------------------------------------------------------- */
+
+void PairMCA::non_finite(int i)
+{
+  // a NaN spreads from its source to the neighbours' stresses within the step: name the
+  // source (a local automaton with a non-finite position, velocity or spin) when there is one
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  for (int k = 0; k < atom->nlocal; k++)
+    if (!std::isfinite(x[k][0] + x[k][1] + x[k][2] + v[k][0] + v[k][1] + v[k][2] + omega[k][0] +
+                       omega[k][1] + omega[k][2])) {
+      i = k;
+      break;
+    }
+  const double *si = stress[i];    // this step's tensor
+  const double *xi = atom->x[i];
+  error->one(FLERR,
+             "Pair style mca: automaton {} has a non-finite state at step {}: x = ({}, {}, {}) m, "
+             "v = ({}, {}, {}) m/s, omega = ({}, {}, {}) 1/s, stress = ({}, {}, {}, {}, {}, {}) "
+             "Pa, theta = {} (unstable time step, or a velocity or force set to nan/inf?)",
+             atom->tag[i], update->ntimestep, xi[0], xi[1], xi[2], v[i][0], v[i][1], v[i][2],
+             omega[i][0], omega[i][1], omega[i][2], si[0], si[1], si[2], si[3], si[4], si[5],
+             theta[i]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -17,6 +17,8 @@ PairStyle(mca,PairMCA);
 #include "mca_material.h"
 #include "pair.h"
 
+#include <cmath>
+
 #include <string>
 #include <vector>
 
@@ -136,8 +138,11 @@ class PairMCA : public Pair {
     int a, b;        // a = lower tag
     double r;        // distance
     double dx[3];    // x_b - x_a
+    double rm;       // mid-step length and its reciprocal (pass 0, real steps only)
+    double rminv;
   };
-  std::vector<ActivePair> active;
+  std::vector<ActivePair> active;    // the first nactive entries are this step's pairs
+  size_t nactive = 0;
   std::vector<MCA_NS::PairKinematics> kins;    // their kinematics (staged step only)
 
   void allocate();
@@ -153,6 +158,25 @@ class PairMCA : public Pair {
   void atom_stage();
   template <int D, bool STAGED> void force_pass(bool update_state);
   void finish_atoms(bool update_state, bool first_links, bool staged);
+  // one sum: NaN or inf in any term makes it non-finite (an overflow of huge finite values is
+  // reported too, and is as fatal)
+  static bool finite_state(const double *sigma, double th, const double *xi)
+  {
+    return std::isfinite(sigma[0] + sigma[1] + sigma[2] + sigma[3] + sigma[4] + sigma[5] + th +
+                         xi[0] + xi[1] + xi[2]);
+  }
+  void non_finite(int i);
+  void warn_data_file_drops_links();
+  void set_law_table(const std::vector<double> &dmin_all);
+  // eqs. (5)-(6): the pair law of a type pair (table when the radii are uniform per type)
+  MCA_NS::PairLaw law_of(int ta, int tb, double ra, double rb) const
+  {
+    return uniform_radius ? law_tab[ta * law_stride + tb]
+                          : MCA_NS::pair_law(twoG[ta], twoG[tb], 2.0 * ra, 2.0 * rb);
+  }
+  std::vector<MCA_NS::PairLaw> law_tab;
+  int law_stride = 0;
+  bool uniform_radius = false;
   // one pair (shared by the fused and staged passes)
   template <int D> void increment_pair(const ActivePair &p, MCA_NS::PairKinematics &kin);
   template <int D> void contact_law(double *h, double mu_ab);
