@@ -3,7 +3,7 @@
 # same configurations, 1 and 2 MPI ranks, in one invocation (bench/README.md).
 #   bench/run.sh [path/to/lmp]       (default: build/lmp)
 # Configurations: 2d = in.block2d (hexagonal, 60,401 automata), 3d = in.block3d (fcc,
-# 104,026 automata), both compressed; fsw = stage 3 of the FSW quick deck (examples/fsw,
+# 105,341 automata), both compressed; fsw = stage 3 of the FSW quick deck (examples/fsw,
 # fracture and bonding happening; MCA only, the peers have no such model).
 # Styles: mca (elastic), mca_plastic (fix mca/plasticity, past yield), mca_full (plasticity
 # and fix mca/bond), hooke = gran/hooke/history, granular = hooke + linear_history, bpm =
@@ -25,7 +25,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$here"
 declare -A rate
-echo "# $(date -u +%Y-%m-%d) $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "# $(date -u +%Y-%m-%d) $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
 echo "# LAMMPS $("$lmp" -h | sed -n 's/^Large-scale Atomic\/Molecular Massively Parallel Simulator - \(.*\)$/\1/p' | head -n1)"
 
 # one run: prints "seconds procs steps atoms peak_rss_kB_summed"
