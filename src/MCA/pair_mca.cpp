@@ -880,10 +880,10 @@ inline void PairMCA::add_strain(const ActivePair &p, const PairKinematics &kin, 
      tau'   = tau (M_a + M_b) / 2
 ------------------------------------------------------------------------- */
 
-template <int D> inline void PairMCA::plastic_correction(const ActivePair &p)
+template <int D> inline bool PairMCA::plastic_correction(const ActivePair &p)
 {
   const double Ma = Mfac[p.a], Mb = Mfac[p.b];
-  if (Ma == 1.0 && Mb == 1.0) return;
+  if (Ma == 1.0 && Mb == 1.0) return false;
   double *h = p.h;
   const double sa = smean[p.a], sb = smean[p.b];
   const double s = h[H_SIGMA];
@@ -894,6 +894,7 @@ template <int D> inline void PairMCA::plastic_correction(const ActivePair &p)
     h[H_TAUC + d] *= m;
   }
   if (h[H_KLINK] < 1.0) contact_law<D>(h, mu[atom->type[p.a]][atom->type[p.b]]);
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -902,20 +903,21 @@ template <int D> inline void PairMCA::plastic_correction(const ActivePair &p)
    traction when a full link starts to break.
 ------------------------------------------------------------------------- */
 
-template <int D> inline void PairMCA::bond_kinetics(const ActivePair &p, int count)
+template <int D> inline bool PairMCA::bond_kinetics(const ActivePair &p, int count)
 {
   double *h = p.h;
   const int a = p.a, b = p.b;
   const double k0 = h[H_KLINK];
   const double k1 = fix_bond->kinetics(k0, h[H_SIGMA], atom->type[a], atom->type[b], tens[a],
                                        tens[b], depsv[a], depsv[b], dwv[a], dwv[b], count);
-  if (k1 == k0) return;
+  if (k1 == k0) return false;
   constexpr int DT = (D == 2) ? 1 : 3;
   if (k0 == 0.0)
     for (int d = 0; d < DT; d++) h[H_TAUL + d] = 0.0;
   if (k0 == 1.0)
     for (int d = 0; d < DT; d++) h[H_TAUC + d] = 0.0;
   h[H_KLINK] = k1;
+  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -932,6 +934,7 @@ template <int D> void PairMCA::increment_pass()
     for (int i = 0; i < nall; i++)
       for (int k = 0; k < 6; k++) de[i][k] = 0.0;
   if (kins.size() < nactive) kins.resize(active.size());
+  if (trial.size() < nactive) trial.resize(active.size());
 
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
@@ -941,10 +944,12 @@ template <int D> void PairMCA::increment_pass()
     double qa, qb;
     contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
     if (strain_wanted) add_strain<D>(p, kin, qa, qb);
-    double F[3];
-    traction_force<D>(p, kin, F);
-    add_face_tensor<D>(stress[p.a], qa * invvol[p.a], kin.n, F);
-    add_face_tensor<D>(stress[p.b], qb * invvol[p.b], kin.n, F);
+    TrialForce &t = trial[k];
+    traction_force<D>(p, kin, t.F);
+    t.qa = qa;
+    t.qb = qb;
+    add_face_tensor<D>(stress[p.a], qa * invvol[p.a], kin.n, t.F);
+    add_face_tensor<D>(stress[p.b], qb * invvol[p.b], kin.n, t.F);
   }
 }
 
@@ -1017,21 +1022,30 @@ template <int D, bool STAGED> void PairMCA::force_pass(bool update_state)
     const int a = p.a, b = p.b;
     double *h = p.h;
     const PairKinematics &kin = STAGED ? kins[k] : kin_fused;
-    if (STAGED) {
-      plastic_correction<D>(p);
-      if (fix_bond) bond_kinetics<D>(p, newton_pair || a < nlocal);
-    } else if (update_state) {
-      increment_pair<D>(p, kin_fused);
-    } else {
-      static_kinematics(p.dx, p.r, kin_fused);
-    }
     const double ra = radius[a], rb = radius[b];
     double qa, qb;
-    contact_arms(h, ra, rb, p.r, qa, qb);
-    if (!STAGED && update_state && strain_wanted) add_strain<D>(p, kin, qa, qb);
-
     double F[3];
-    traction_force<D>(p, kin, F);
+    if (STAGED) {
+      bool changed = plastic_correction<D>(p);
+      if (fix_bond) changed |= bond_kinetics<D>(p, newton_pair || a < nlocal);
+      // the arms are the increments' (neither stage changes the strain shares); the trial
+      // force stands unless a stage changed the pair's tractions or link fraction
+      const TrialForce &t = trial[k];
+      qa = t.qa;
+      qb = t.qb;
+      if (changed)
+        traction_force<D>(p, kin, F);
+      else
+        for (int d = 0; d < 3; d++) F[d] = t.F[d];
+    } else {
+      if (update_state)
+        increment_pair<D>(p, kin_fused);
+      else
+        static_kinematics(p.dx, p.r, kin_fused);
+      contact_arms(h, ra, rb, p.r, qa, qb);
+      if (update_state && strain_wanted) add_strain<D>(p, kin, qa, qb);
+      traction_force<D>(p, kin, F);
+    }
     const double *n = kin.n;
 
     // torques q n x F (2D: z only)
@@ -1376,5 +1390,11 @@ void *PairMCA::extract(const char *str, int &dim)
 
 double PairMCA::memory_usage()
 {
-  return Pair::memory_usage() + static_cast<double>(nmax) * (6 + 6 + 3 + 3) * sizeof(double);
+  // per-automaton scratch: de, stress, tens (6 each), counts (4), dtheta, theta, invvol, Mfac,
+  // smean, depsv, dwv; per-pair scratch: the active pairs, their kinematics and trial forces
+  const double atoms = static_cast<double>(nmax) * (6 + 6 + 6 + 4 + 7) * sizeof(double);
+  const double pairs = static_cast<double>(active.capacity()) * sizeof(ActivePair) +
+      static_cast<double>(kins.capacity()) * sizeof(MCA_NS::PairKinematics) +
+      static_cast<double>(trial.capacity()) * sizeof(TrialForce);
+  return Pair::memory_usage() + atoms + pairs;
 }

@@ -144,6 +144,14 @@ class PairMCA : public Pair {
   std::vector<ActivePair> active;    // the first nactive entries are this step's pairs
   size_t nactive = 0;
   std::vector<MCA_NS::PairKinematics> kins;    // their kinematics (staged step only)
+  // staged step: each pair's contact arms and trial traction force from the increments; the
+  // force pass reuses them when neither the plastic correction nor the bond kinetics
+  // changed the pair (the arms never change between the two)
+  struct TrialForce {
+    double F[3];
+    double qa, qb;
+  };
+  std::vector<TrialForce> trial;
 
   void allocate();
   void grow_scratch();
@@ -184,8 +192,8 @@ class PairMCA : public Pair {
   void traction_force(const ActivePair &p, const MCA_NS::PairKinematics &kin, double *F) const;
   template <int D>
   void add_strain(const ActivePair &p, const MCA_NS::PairKinematics &kin, double qa, double qb);
-  template <int D> void plastic_correction(const ActivePair &p);
-  template <int D> void bond_kinetics(const ActivePair &p, int count);
+  template <int D> bool plastic_correction(const ActivePair &p);
+  template <int D> bool bond_kinetics(const ActivePair &p, int count);
 };
 
 }    // namespace LAMMPS_NS
