@@ -22,8 +22,14 @@
 namespace mca_test {
 
 // directory of the repository (set by CMake) for potentials/ and examples/
-inline std::string repo_dir() { return MCA_REPO_DIR; }
-inline std::string potential(const std::string &name) { return repo_dir() + "/potentials/" + name; }
+inline std::string repo_dir()
+{
+  return MCA_REPO_DIR;
+}
+inline std::string potential(const std::string &name)
+{
+  return repo_dir() + "/potentials/" + name;
+}
 
 // a double as LAMMPS input text, exact
 inline std::string num(double v)
@@ -51,7 +57,11 @@ class Sim {
   Sim &operator=(const Sim &) = delete;
 
   // one or several commands (newline separated)
-  void cmd(const std::string &text) { lammps_commands_string(lmp, text.c_str()); check(); }
+  void cmd(const std::string &text)
+  {
+    lammps_commands_string(lmp, text.c_str());
+    check();
+  }
   // a command that must fail: returns the error message ("" if it did not fail)
   std::string error_of(const std::string &text)
   {
@@ -62,10 +72,7 @@ class Sim {
     }
     return "";
   }
-  double eval(const std::string &expr)
-  {
-    return lmp->input->variable->compute_equal(expr);
-  }
+  double eval(const std::string &expr) { return lmp->input->variable->compute_equal(expr); }
   // per-atom quantity ordered by atom ID, gathered on every rank
   std::vector<double> gather(const std::string &name, int count = 1)
   {
@@ -99,6 +106,13 @@ class Sim {
   }
 };
 
+// MCA_TEST_PRINT_ERRORS=1: the bad-input tests print every message they check (the
+// catalogue in doc/bad_input.rst is made from this output)
+inline void print_error(const std::string &msg)
+{
+  if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg.c_str());
+}
+
 inline int world_rank()
 {
   int me;
@@ -117,9 +131,11 @@ inline std::string hex_block_2d(int nx, int ny, double d, const std::string &bou
 {
   return "units si\ndimension 2\nboundary " + boundary +
       "\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
-      "lattice hex " + std::to_string(d) +
-      "\nregion box block 0 " + std::to_string(nx) + " 0 " + std::to_string(ny / 2.0) +
-      " -0.5 0.5\ncreate_box 2 box\ncreate_atoms 1 box\nreset_atoms id sort yes\nset type 1 diameter " +
+      "lattice hex " +
+      std::to_string(d) + "\nregion box block 0 " + std::to_string(nx) + " 0 " +
+      std::to_string(ny / 2.0) +
+      " -0.5 0.5\ncreate_box 2 box\ncreate_atoms 1 box\nreset_atoms id sort yes\nset type 1 "
+      "diameter " +
       std::to_string(d) + "\n";
 }
 
@@ -130,12 +146,12 @@ inline std::string fcc_block_3d(int nx, int ny, int nz, double d,
   const double a = d * 1.4142135623730951;
   return "units si\ndimension 3\nboundary " + boundary +
       "\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n"
-      "lattice fcc " + std::to_string(a) +
-      "\nregion box block 0 " + std::to_string(nx) + " 0 " + std::to_string(ny) + " 0 " +
-      std::to_string(nz) + "\ncreate_box 2 box\ncreate_atoms 1 box\nreset_atoms id sort yes\nset type 1 diameter " +
+      "lattice fcc " +
+      std::to_string(a) + "\nregion box block 0 " + std::to_string(nx) + " 0 " +
+      std::to_string(ny) + " 0 " + std::to_string(nz) +
+      "\ncreate_box 2 box\ncreate_atoms 1 box\nreset_atoms id sort yes\nset type 1 diameter " +
       std::to_string(d) + "\n";
 }
-
 
 // Quasi-static uniaxial loading rig for a block made by hex_block_2d or fcc_block_3d (after
 // pair_style/pair_coeff): the bottom layer is held along the load axis (y in 2D, z in 3D),
@@ -162,8 +178,10 @@ class UniaxialRig {
     }
     auto block = [&](const std::string &name, double zfrom, double zto, double hx, double hy) {
       std::string r = "region r" + name + " block " + num(xc - hx) + " " + num(xc + hx) + " ";
-      if (dim == 2) r += num(zfrom) + " " + num(zto) + " INF INF";
-      else r += num(yc - hy) + " " + num(yc + hy) + " " + num(zfrom) + " " + num(zto);
+      if (dim == 2)
+        r += num(zfrom) + " " + num(zto) + " INF INF";
+      else
+        r += num(yc - hy) + " " + num(yc + hy) + " " + num(zfrom) + " " + num(zto);
       sim.cmd(r + " units box\ngroup " + name + " region r" + name);
     };
     block("bot", zlo - d, zlo + 0.4 * d, W, Wy);
@@ -191,8 +209,9 @@ class UniaxialRig {
     const double z0 = sim.eval("bound(bot," + axis + "min)");
     const double z1 = sim.eval("bound(top," + axis + "max)");
     const double vtop = rate * (z1 - z0);
-    sim.cmd("velocity top set " + std::string(dim == 2 ? "NULL " + num(vtop) + " NULL"
-                                                       : "NULL NULL " + num(vtop)) + " units box");
+    sim.cmd("velocity top set " +
+            std::string(dim == 2 ? "NULL " + num(vtop) + " NULL" : "NULL NULL " + num(vtop)) +
+            " units box");
     sim.cmd("velocity mob ramp v" + axis + " 0.0 " + num(vtop) + " " + axis + " " + num(z0) + " " +
             num(z1) + " sum no units box");
   }

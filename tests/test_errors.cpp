@@ -40,14 +40,13 @@ const std::string run_deck = "fix 1 all nve/sphere\nfix 2 all enforce2d\ntimeste
 
 }    // namespace
 
-// MCA_TEST_PRINT_ERRORS=1 prints every message (the catalogue in doc/bad_input.rst)
-#define EXPECT_ERROR(deck, ...)                                                         \
-  do {                                                                                  \
-    const std::string msg_ = deck_error(deck);                                          \
-    if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg_.c_str()); \
-    ASSERT_FALSE(msg_.empty()) << "expected an error";                                  \
-    for (const std::string &want_ : {__VA_ARGS__})                                      \
-      EXPECT_NE(msg_.find(want_), std::string::npos) << "message: " << msg_;            \
+#define EXPECT_ERROR(deck, ...)                                              \
+  do {                                                                       \
+    const std::string msg_ = deck_error(deck);                               \
+    print_error(msg_);                                                       \
+    ASSERT_FALSE(msg_.empty()) << "expected an error";                       \
+    for (const std::string &want_ : {__VA_ARGS__})                           \
+      EXPECT_NE(msg_.find(want_), std::string::npos) << "message: " << msg_; \
   } while (0)
 
 TEST(BadInput, good_deck_runs)
@@ -312,7 +311,7 @@ TEST(BadInput, non_finite_state_during_run)
     else
       lmp->atom->omega[i][2] = HUGE_VAL;
     const std::string msg = sim.error_of("run 5");
-    if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg.c_str());
+    print_error(msg);
     EXPECT_NE(msg.find("automaton 7 has a non-finite state at step 11"), std::string::npos)
         << what << ": " << msg;
   }

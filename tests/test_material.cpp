@@ -139,7 +139,7 @@ TEST(MaterialFile, errors_name_block_key_and_range)
   };
   for (const auto &c : cases) {
     const std::string msg = parse_error(c.text);
-    if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg.c_str());
+    print_error(msg);
     EXPECT_NE(msg.find(c.want), std::string::npos) << "input:\n" << c.text << "message: " << msg;
   }
 }

@@ -52,12 +52,12 @@ struct Snap {
   std::vector<double> g;    // plastic work, links broken, formed, linked, tool work
 };
 
-Snap snap(Sim &sim)
+Snap snap(Sim &sim, const std::string &compute = "c_s")
 {
   return {sim.gather("x", 3),
           sim.gather("v", 3),
           sim.gather("omega", 3),
-          sim.gather("c_s", 8),
+          sim.gather(compute, 8),
           {sim.eval("f_plast"), sim.eval("f_bond[3]"), sim.eval("f_bond[4]"), sim.eval("f_bond[5]"),
            sim.eval("f_tool[8]")}};
 }
@@ -106,12 +106,7 @@ TEST(Restart, fsw_quick_deck_n_plus_n_equals_2n)
             "compute s2 all mca/atom sxx syy sxy seq epl wpl damage nlink\nrun " +
             std::to_string(n));
       // the deck's compute s has other columns: compare with a compute of the same columns
-      cont = {a.gather("x", 3),
-              a.gather("v", 3),
-              a.gather("omega", 3),
-              a.gather("c_s2", 8),
-              {a.eval("f_plast"), a.eval("f_bond[3]"), a.eval("f_bond[4]"), a.eval("f_bond[5]"),
-               a.eval("f_tool[8]")}};
+      cont = snap(a, "c_s2");
     }
     {
       Sim b(MPI_COMM_SELF);

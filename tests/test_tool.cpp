@@ -17,8 +17,8 @@ const double D = 1.0e-3;
 std::string tool_only(int dim, double rt)
 {
   const std::string lat = (dim == 2) ? "hex " + num(D) : "fcc " + num(D * std::sqrt(2.0));
-  std::string s = "units si\ndimension " + std::to_string(dim) +
-      "\nboundary s s " + (dim == 2 ? "p" : "s") +
+  std::string s = "units si\ndimension " + std::to_string(dim) + "\nboundary s s " +
+      (dim == 2 ? "p" : "s") +
       "\natom_style sphere\natom_modify map array\ncomm_modify vel yes\nlattice " + lat +
       "\nregion box block -10 10 -10 10 " + (dim == 2 ? "-0.5 0.5" : "-10 10") +
       "\ncreate_box 1 box\n" + "region ball " +
@@ -82,7 +82,8 @@ TEST(RigidTool, exact_kinematics_2d_3d_with_ramp)
 {
   for (int dim : {2, 3})
     for (double ramp : {0.0, 300.0}) {
-      const double e1 = max_kinematic_error(dim, 100, ramp), e2 = max_kinematic_error(dim, 1000, ramp);
+      const double e1 = max_kinematic_error(dim, 100, ramp),
+                   e2 = max_kinematic_error(dim, 1000, ramp);
       std::printf("[ tool %dD ramp %g steps ] max |x - analytic| after 100 steps %.2e m, after "
                   "1000 steps %.2e m\n",
                   dim, ramp, e1, e2);
@@ -109,19 +110,26 @@ TEST(RigidTool, force_torque_power_work_against_the_plate)
   for (int dim : {2, 3}) {
     Sim sim(MPI_COMM_SELF);
     const std::string setup = (dim == 2) ? hex_block_2d(16, 16, D) : fcc_block_3d(6, 6, 6, D);
-    sim.cmd(setup + "variable xc equal 0.5*(bound(all,xmin)+bound(all,xmax))\n"
-                    "variable zc equal 0.5*(bound(all,zmin)+bound(all,zmax))\n"
-                    "variable yt equal bound(all,ymax)\n");
+    sim.cmd(setup +
+            "variable xc equal 0.5*(bound(all,xmin)+bound(all,xmax))\n"
+            "variable zc equal 0.5*(bound(all,zmin)+bound(all,zmax))\n"
+            "variable yt equal bound(all,ymax)\n");
     const double xc = sim.eval("v_xc"), yt = sim.eval("v_yt"), zc = sim.eval("v_zc");
     const double rt = 2.6 * D;
     // the tool: automata within rt of a centre just above the top face, set to type 2
-    sim.cmd("region rt " + std::string(dim == 2 ? "cylinder z " + num(xc) + " " + num(yt) + " " + num(rt) + " INF INF"
-                                                : "sphere " + num(xc) + " " + num(yt) + " " + num(zc) + " " + num(rt)) +
+    sim.cmd("region rt " +
+            std::string(dim == 2
+                            ? "cylinder z " + num(xc) + " " + num(yt) + " " + num(rt) + " INF INF"
+                            : "sphere " + num(xc) + " " + num(yt) + " " + num(zc) + " " + num(rt)) +
             " units box\nset region rt type 2\ngroup tool type 2\ngroup plate type 1\n"
-            "pair_style mca\npair_coeff * * " + potential("duralumin.mca") + " D16T Tool\n"
-            "fix nve plate nve/sphere\n" + (dim == 2 ? "fix 2d all enforce2d\n" : "") +
-            "fix t tool rigid-tool center " + num(xc) + " " + num(yt) + " " + num(dim == 2 ? 0.0 : zc) +
-            " vel 0.3 -2.0 0.0 omega " + (dim == 2 ? "0 0" : "400 0") + " 3000 ramp 2e-6\n"
+            "pair_style mca\npair_coeff * * " +
+            potential("duralumin.mca") +
+            " D16T Tool\n"
+            "fix nve plate nve/sphere\n" +
+            (dim == 2 ? "fix 2d all enforce2d\n" : "") + "fix t tool rigid-tool center " + num(xc) +
+            " " + num(yt) + " " + num(dim == 2 ? 0.0 : zc) + " vel 0.3 -2.0 0.0 omega " +
+            (dim == 2 ? "0 0" : "400 0") +
+            " 3000 ramp 2e-6\n"
             "timestep 2.0e-8\nthermo 100000\n"
             "compute fp plate reduce sum fx fy fz\n"
             "variable cx equal f_t[9]\nvariable cy equal f_t[10]\nvariable cz equal f_t[11]\n"
@@ -150,8 +158,10 @@ TEST(RigidTool, force_torque_power_work_against_the_plate)
         dT = std::max(dT, std::fabs(T[k] + Tp[k]));
       }
       const double t = n * dt, s = std::min(1.0, t / ramp);
-      const double V[3] = {0.3 * s, -2.0 * s, 0.0}, W[3] = {dim == 2 ? 0.0 : 400.0 * s, 0.0, 3000.0 * s};
-      const double P = F[0] * V[0] + F[1] * V[1] + F[2] * V[2] + T[0] * W[0] + T[1] * W[1] + T[2] * W[2];
+      const double V[3] = {0.3 * s, -2.0 * s, 0.0},
+                   W[3] = {dim == 2 ? 0.0 : 400.0 * s, 0.0, 3000.0 * s};
+      const double P =
+          F[0] * V[0] + F[1] * V[1] + F[2] * V[2] + T[0] * W[0] + T[1] * W[1] + T[2] * W[2];
       dP = std::max(dP, std::fabs(P - sim.eval("f_t[7]")));
       work += 0.5 * (p_prev + P) * dt;
       p_prev = P;
@@ -175,13 +185,16 @@ TEST(RigidTool, restart_equals_continuous_run)
 {
   const std::string file = std::string(MCA_BINARY_DIR) + "/tool.restart";
   auto deck = [](Sim &sim) {
-    sim.cmd(hex_block_2d(12, 12, D) + "region rt cylinder z 0.006 0.0052 0.0021 INF INF units box\n"
+    sim.cmd(hex_block_2d(12, 12, D) +
+            "region rt cylinder z 0.006 0.0052 0.0021 INF INF units box\n"
             "set region rt type 2\ngroup tool type 2\ngroup plate type 1\n"
-            "pair_style mca\npair_coeff * * " + potential("duralumin.mca") + " D16T Tool\n");
+            "pair_style mca\npair_coeff * * " +
+            potential("duralumin.mca") + " D16T Tool\n");
   };
-  const std::string rest = "fix nve plate nve/sphere\nfix 2d all enforce2d\n"
-                           "fix t tool rigid-tool center 0.006 0.0052 0 vel 0.5 -1.0 0 omega 0 0 4000 ramp 1e-6\n"
-                           "timestep 2.0e-8\nthermo 100000\n";
+  const std::string rest =
+      "fix nve plate nve/sphere\nfix 2d all enforce2d\n"
+      "fix t tool rigid-tool center 0.006 0.0052 0 vel 0.5 -1.0 0 omega 0 0 4000 ramp 1e-6\n"
+      "timestep 2.0e-8\nthermo 100000\n";
   std::vector<double> xc, xr;
   double wc, wr;
   {
@@ -193,8 +206,8 @@ TEST(RigidTool, restart_equals_continuous_run)
   }
   {
     Sim sim(MPI_COMM_SELF);
-    sim.cmd("read_restart " + file + "\nneighbor 1e-4 bin\ngroup tool type 2\ngroup plate type 1\n" +
-            rest + "run 200");
+    sim.cmd("read_restart " + file +
+            "\nneighbor 1e-4 bin\ngroup tool type 2\ngroup plate type 1\n" + rest + "run 200");
     xr = sim.gather("x", 3);
     wr = sim.eval("f_t[8]");
   }
@@ -216,10 +229,11 @@ double porosity(const std::string &extra, double h, double *crack = nullptr, dou
 {
   Sim sim(MPI_COMM_SELF);
   sim.cmd(hex_block_2d(20, 20, D) + extra + "pair_style mca packing hex\npair_coeff * * " +
-          potential("duralumin.mca") + " D16T D16T\n"
+          potential("duralumin.mca") +
+          " D16T D16T\n"
           "region rp block 0.004 0.016 0.003 0.0142 INF INF units box\n"
-          "compute p all mca/porosity region rp resolution " + num(h) +
-          "\nthermo_style custom step c_p[1] c_p[2] c_p[3]\nrun 0");
+          "compute p all mca/porosity region rp resolution " +
+          num(h) + "\nthermo_style custom step c_p[1] c_p[2] c_p[3]\nrun 0");
   if (crack) *crack = sim.eval("c_p[2]");
   if (n) *n = sim.eval("c_p[3]");
   return sim.eval("c_p[1]");
@@ -230,7 +244,8 @@ TEST(Porosity, perfect_lattice_is_zero)
 {
   double crack, n;
   const double p = porosity("", D / 20, &crack, &n);
-  std::printf("[ porosity ] perfect hex lattice: %.3g, crack content %.3g, %g automata\n", p, crack, n);
+  std::printf("[ porosity ] perfect hex lattice: %.3g, crack content %.3g, %g automata\n", p, crack,
+              n);
   EXPECT_EQ(p, 0.0);
   EXPECT_EQ(crack, 0.0);
   EXPECT_GT(n, 100.0);
@@ -257,8 +272,9 @@ TEST(Porosity, isolated_holes_give_their_area)
   for (double h : {D / 20, D / 40}) {
     const double p = porosity(del, h);
     const double expect = nholes * hole / area;
-    std::printf("[ porosity ] %g isolated holes, h = d/%g: void fraction %.6f, expected %.6f (%+.3f%%)\n",
-                nholes, D / h, p, expect, 100 * (p / expect - 1));
+    std::printf(
+        "[ porosity ] %g isolated holes, h = d/%g: void fraction %.6f, expected %.6f (%+.3f%%)\n",
+        nholes, D / h, p, expect, 100 * (p / expect - 1));
     EXPECT_NEAR(p / expect, 1.0, 0.02);
   }
 }
@@ -268,20 +284,24 @@ TEST(Porosity, isolated_holes_give_their_area)
 TEST(Porosity, moving_region)
 {
   Sim sim(MPI_COMM_SELF);
-  sim.cmd(hex_block_2d(20, 20, D) +
-          "region hole cylinder z 0.0121 0.0083 0.0021 INF INF units box\ndelete_atoms region hole\n"
-          "pair_style mca packing hex\npair_coeff * * " + potential("duralumin.mca") + " D16T D16T\n"
-          "timestep 1.0e-8\nvariable dx equal 500.0*time\n"    // 5 mm after 1000 steps
-          "region rm block 0.0043 0.0083 0.0061 0.0111 INF INF units box move v_dx NULL NULL\n"
-          "region rs block 0.0093 0.0133 0.0061 0.0111 INF INF units box\n"
-          "compute pm all mca/porosity region rm resolution 5e-5\n"
-          "compute ps all mca/porosity region rs resolution 5e-5\n"
-          "thermo_style custom step c_pm[1] c_ps[1] c_pm[3] c_ps[3]\nrun 0");
+  sim.cmd(
+      hex_block_2d(20, 20, D) +
+      "region hole cylinder z 0.0121 0.0083 0.0021 INF INF units box\ndelete_atoms region hole\n"
+      "pair_style mca packing hex\npair_coeff * * " +
+      potential("duralumin.mca") +
+      " D16T D16T\n"
+      "timestep 1.0e-8\nvariable dx equal 500.0*time\n"    // 5 mm after 1000 steps
+      "region rm block 0.0043 0.0083 0.0061 0.0111 INF INF units box move v_dx NULL NULL\n"
+      "region rs block 0.0093 0.0133 0.0061 0.0111 INF INF units box\n"
+      "compute pm all mca/porosity region rm resolution 5e-5\n"
+      "compute ps all mca/porosity region rs resolution 5e-5\n"
+      "thermo_style custom step c_pm[1] c_ps[1] c_pm[3] c_ps[3]\nrun 0");
   const double before = sim.eval("c_pm[1]");
   sim.cmd("run 1000");
   const double pm = sim.eval("c_pm[1]"), ps = sim.eval("c_ps[1]");
   std::printf("[ porosity ] moving region: %.6f at the start, %.6f after moving 5 mm onto a "
-              "hole; static region there %.6f\n", before, pm, ps);
+              "hole; static region there %.6f\n",
+              before, pm, ps);
   EXPECT_EQ(before, 0.0);
   EXPECT_GT(pm, 0.1);
   EXPECT_DOUBLE_EQ(pm, ps);
@@ -298,9 +318,15 @@ TEST(Porosity, crack_content_of_a_joint)
           " INF INF INF units box\nset region up type 2\ngroup up type 2\n"
           // pressed together by 1e-3 d: the pairs across the joint line touch (contacts)
           "displace_atoms up move 0 -1.0e-6 0 units box\npair_style mca packing hex\n"
-          "pair_coeff * * " + potential("duralumin.mca") + " D16T D16T\n"
-          "region rj block 0.004 0.016 " + num(8.6 * sp) + " " + num(10.4 * sp) + " INF INF units box\n"
-          "region rb block 0.004 0.016 " + num(3.6 * sp) + " " + num(6.4 * sp) + " INF INF units box\n"
+          "pair_coeff * * " +
+          potential("duralumin.mca") +
+          " D16T D16T\n"
+          "region rj block 0.004 0.016 " +
+          num(8.6 * sp) + " " + num(10.4 * sp) +
+          " INF INF units box\n"
+          "region rb block 0.004 0.016 " +
+          num(3.6 * sp) + " " + num(6.4 * sp) +
+          " INF INF units box\n"
           "compute pj all mca/porosity region rj\ncompute pb all mca/porosity region rb\n"
           "thermo_style custom step c_pj[2] c_pb[2] c_pj[3]\nrun 0");
   const double cj = sim.eval("c_pj[2]"), cb = sim.eval("c_pb[2]");
@@ -317,7 +343,9 @@ TEST(BadInput, rigid_tool_and_porosity)
   // a fixed box, automata in its left half only
   const std::string half = hex_block_2d(8, 8, D, "f f p") +
       "region right block 0.0041 INF INF INF INF INF units box\ndelete_atoms region right\n"
-      "pair_style mca packing hex\npair_coeff * * " + potential("duralumin.mca") + " D16T D16T\n"
+      "pair_style mca packing hex\npair_coeff * * " +
+      potential("duralumin.mca") +
+      " D16T D16T\n"
       "region far block 0.005 0.007 0.001 0.003 INF INF units box\n";
   const std::string good = " center 0 0 0 vel 1 0 0 omega 0 0 100";
   struct Case {
@@ -325,9 +353,12 @@ TEST(BadInput, rigid_tool_and_porosity)
   } cases[] = {
       {tool + "group none empty\nfix t none rigid-tool" + good, "group none is empty"},
       {tool + "fix t all rigid-tool center 1 0 0 vel 1 0 0 omega 0 0 100", "outside the box"},
-      {tool + "fix t all rigid-tool center 0 0 0 vel inf 0 0 omega 0 0 100", "vel value inf is not finite"},
-      {tool + "fix t all rigid-tool center 0 0 0 vel 1 0 0 omega 0 0 nan", "omega value nan is not finite"},
-      {tool + "fix t all rigid-tool center 0 0 0 vel 1 0 0", "center, vel and omega are all required"},
+      {tool + "fix t all rigid-tool center 0 0 0 vel inf 0 0 omega 0 0 100",
+       "vel value inf is not finite"},
+      {tool + "fix t all rigid-tool center 0 0 0 vel 1 0 0 omega 0 0 nan",
+       "omega value nan is not finite"},
+      {tool + "fix t all rigid-tool center 0 0 0 vel 1 0 0",
+       "center, vel and omega are all required"},
       {tool + "fix t all rigid-tool center 0 0 0 vel 1 0 0 omega 1 0 100", "omega must be along z"},
       {tool + "fix t all rigid-tool center 0 0 0 vel 1 0 1 omega 0 0 100", "vz = 0"},
       {tool + "fix t all rigid-tool" + good + " ramp -1", "ramp -1 out of range"},
@@ -341,8 +372,9 @@ TEST(BadInput, rigid_tool_and_porosity)
       {half + "compute p all mca/porosity region far resolution 0", "resolution 0 out of range"},
       {half + "compute p all mca/porosity region far size 1", "unknown keyword size"},
       {half + "compute p all mca/porosity", "usage"},
-      {half + "region flat block 0.001 0.001 0 0.003 INF INF units box\n"
-              "compute p all mca/porosity region flat\nthermo_style custom step c_p[1]\nrun 0",
+      {half +
+           "region flat block 0.001 0.001 0 0.003 INF INF units box\n"
+           "compute p all mca/porosity region flat\nthermo_style custom step c_p[1]\nrun 0",
        "holds no sample point"},
       {half + "compute p all mca/porosity region far\nthermo_style custom step c_p[1]\nrun 0",
        "holds no automata"},
@@ -350,7 +382,7 @@ TEST(BadInput, rigid_tool_and_porosity)
   for (const auto &c : cases) {
     Sim sim(MPI_COMM_SELF);
     const std::string msg = sim.error_of(c.deck);
-    if (std::getenv("MCA_TEST_PRINT_ERRORS")) std::printf("ERROR: %s\n", msg.c_str());
+    print_error(msg);
     EXPECT_NE(msg.find(c.want), std::string::npos) << c.deck << "\n -> " << msg;
   }
 }
