@@ -5,15 +5,24 @@
 #include "mca_test.h"
 
 #include "fix_mca_bond.h"
+#include "mca_kernel.h"
 #include "modify.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 
 using namespace mca_test;
 
 namespace {
+
+// one automaton's share of a pair for FixMCABond::kinetics: tensor t, its sigma_eq and mean
+LAMMPS_NS::FixMCABond::AtomShare share(const double *t, double deps, double dw)
+{
+  return {t, LAMMPS_NS::MCA_NS::von_mises(t), LAMMPS_NS::MCA_NS::tensor_mean(t), deps, dw};
+}
 
 const double NU = 0.33, ST = 2.0e8, SC = 4.0e8, EPS_MAX = 0.001;
 
@@ -329,7 +338,7 @@ TEST(BondKinetics, formulas)
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   // type 1 = BOND (smin 4.5e8, smax 5.5e8, W_min 2.4e6, W_max 1.2e6)
   auto bond = [&](double k, double sigma, double dw) {
-    return f->kinetics(k, sigma, 1, 1, zero, zero, 0.0, 0.0, dw, dw, 1);
+    return f->kinetics(k, sigma, 1, 1, share(zero, 0.0, dw), share(zero, 0.0, dw), 1);
   };
   EXPECT_DOUBLE_EQ(bond(0.0, -5.0e8, 0.09e6), 0.18e6 / 1.8e6);      // midway: W = 1.8e6
   EXPECT_DOUBLE_EQ(bond(0.0, -4.5e8, 0.12e6), 0.24e6 / 2.4e6);      // at sigma_link_min: W_min
@@ -343,7 +352,7 @@ TEST(BondKinetics, formulas)
   // type 2 = FRAC (sigma_t 2e8, sigma_c 4e8, eps_max 1e-3): uniaxial tension s_yy
   auto frac = [&](double k, double sigma, double syy, double de) {
     const double t[6] = {0, syy, 0, 0, 0, 0};
-    return f->kinetics(k, sigma, 2, 2, t, t, de, de, 0.0, 0.0, 1);
+    return f->kinetics(k, sigma, 2, 2, share(t, de, 0.0), share(t, de, 0.0), 1);
   };
   EXPECT_DOUBLE_EQ(frac(1.0, 1.0e8, 1.99e8, 1.0e-5), 1.0);            // below sigma_t
   EXPECT_DOUBLE_EQ(frac(1.0, 1.0e8, 2.01e8, 1.0e-5), 1.0 - 1.0e-2);   // dk = -de / eps_max
@@ -356,5 +365,60 @@ TEST(BondKinetics, formulas)
   EXPECT_DOUBLE_EQ(frac(0.005, 1.0e8, 1.0e7, 1.0e-5), 0.0);           // broken, not negative
   // a FRAC-BOND pair (no interface block): breakable by FRAC's strengths, not bondable
   const double t[6] = {0, 2.01e8, 0, 0, 0, 0};
-  EXPECT_DOUBLE_EQ(f->kinetics(1.0, 1.0e8, 1, 2, t, t, 1.0e-5, 1.0e-5, 0, 0, 1), 0.99);
+  EXPECT_DOUBLE_EQ(f->kinetics(1.0, 1.0e8, 1, 2, share(t, 1.0e-5, 0), share(t, 1.0e-5, 0), 1),
+                   0.99);
+}
+
+// The kinetics skip the pair tensor where the bound phi <= A1 (seq_a + seq_b) + A2 (m_a + m_b)
+// - sigma_c (triangle inequality of the von Mises norm) is clearly negative. Random pairs of
+// tensors near the Drucker-Prager surface, with equal, opposite and unrelated deviators (equal
+// ones make the bound exact: the margin case), against eq. (9) evaluated here in full.
+TEST(BondKinetics, bound_never_skips_a_failing_pair)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(hex_block_2d(4, 4, D) + "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
+          repo_dir() + "/tests/data/plastic.mca BOND FRAC\nfix p all mca/plasticity\n"
+          "fix bond all mca/bond\ntimestep 1.0e-8\nrun 0");
+  auto *f = dynamic_cast<LAMMPS_NS::FixMCABond *>(sim.lmp->modify->get_fix_by_id("bond"));
+  ASSERT_NE(f, nullptr);
+  // FRAC: sigma_t 2e8, sigma_c 4e8 (A = 2), eps_max 1e-3
+  const double A = 2.0, sc = 4.0e8, de = 1.0e-5;
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int failing = 0, near = 0;
+  for (int n = 0; n < 20000; n++) {
+    double ta[6], tb[6];
+    const double mag = 4.0e8 * (0.2 + std::fabs(u(rng)));
+    for (double &c : ta) c = mag * u(rng);
+    const int kind = n % 3;    // 0: equal deviators and means, 1: opposite deviators, 2: any
+    for (int c = 0; c < 6; c++) tb[c] = (kind == 0) ? ta[c] : (kind == 1 ? -ta[c] : mag * u(rng));
+    if (kind == 1)
+      for (int c = 0; c < 3; c++) tb[c] += 2.0 * (ta[0] + ta[1] + ta[2]) / 3.0;
+    // scale the pair onto the surface, then just inside or outside it
+    const double sigma = (n % 2) ? 1.0e8 : -1.0e8;
+    const double klink = 0.25 + 0.75 * std::fabs(u(rng));
+    const double scale = (sigma > 0.0) ? 0.5 / klink : 0.5;
+    auto phi = [&](const double *a, const double *b) {
+      double s[6];
+      for (int c = 0; c < 6; c++) s[c] = scale * (a[c] + b[c]);
+      return 0.5 * (A + 1.0) * LAMMPS_NS::MCA_NS::von_mises(s) +
+          1.5 * (A - 1.0) * LAMMPS_NS::MCA_NS::tensor_mean(s) -
+          sc;
+    };
+    const double p0 = phi(ta, tb) + sc;
+    if (!(p0 > 0.0)) continue;
+    const double fac = sc / p0 * (1.0 + ((n / 2) % 2 ? 1.0 : -1.0) * 1.0e-9 * std::fabs(u(rng)));
+    for (int c = 0; c < 6; c++) {
+      ta[c] *= fac;
+      tb[c] *= fac;
+    }
+    const double p = phi(ta, tb);
+    const double expect = (p > 0.0) ? klink - de / 1.0e-3 : klink;
+    failing += (p > 0.0);
+    near += (std::fabs(p) < 1.0e-6 * sc);
+    const double got = f->kinetics(klink, sigma, 2, 2, share(ta, de, 0.0), share(tb, de, 0.0), 1);
+    ASSERT_EQ(got, std::max(expect, 0.0)) << "pair " << n << " phi " << p;
+  }
+  EXPECT_GT(failing, 5000);    // both sides of the surface are sampled, most within 1e-9
+  EXPECT_GT(near, 15000);
 }

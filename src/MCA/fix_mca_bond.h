@@ -41,12 +41,18 @@ class FixMCABond : public Fix {
     double Wmin, Wmax;     // J/m^3
   };
 
-  // Called by pair mca in its force pass for one pair (canonical record h): eq. (9)
+  // one automaton's share of a pair's kinetics: its returned trial tensor (6), that tensor's
+  // von Mises stress and mean, its equivalent strain and plastic work increments of the step
+  struct AtomShare {
+    const double *s;
+    double seq, mean, deps, dw;
+  };
+  // Called by pair mca in its correction pass for one pair (canonical record h): eq. (9)
   // fracture with the pair tensor (sa + sb)/2 and strain increment (da + db)/2, then
   // eqs. (10)-(12) bonding with the plastic work increments dwa + dwb. Returns the new k_link.
   // count: 1 if this rank counts the pair's events (each pair is counted once)
-  inline double kinetics(double klink, double sigma, int ta, int tb, const double *sa,
-                         const double *sb, double da, double db, double dwa, double dwb, int count);
+  inline double kinetics(double klink, double sigma, int ta, int tb, const AtomShare &a,
+                         const AtomShare &b, int count);
   void begin_step();    // before the pair's force pass of a step
   void end_step();      // after it: sums over ranks, totals
 
@@ -61,9 +67,8 @@ class FixMCABond : public Fix {
 
 /* ---------------------------------------------------------------------- */
 
-inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, const double *sa,
-                                   const double *sb, double da, double db, double dwa, double dwb,
-                                   int count)
+inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, const AtomShare &a,
+                                   const AtomShare &b, int count)
 {
   const PairParams &p = params[ta * (ntypes + 1) + tb];
   if (klink > 0.0 && p.breakable) {
@@ -72,20 +77,28 @@ inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, c
     // contact part takes no tension): the criterion sees the ligament stress, the pair
     // tensor / k_link. A compressed pair shares the load with its contact part: nominal.
     const double scale = (sigma > 0.0) ? 0.5 / klink : 0.5;
-    double s[6];
-    for (int k = 0; k < 6; k++) s[k] = scale * (sa[k] + sb[k]);
-    const double m = (s[0] + s[1] + s[2]) / 3.0;
-    const double dxx = s[0] - m, dyy = s[1] - m, dzz = s[2] - m;
-    const double seq = std::sqrt(1.5 * (dxx * dxx + dyy * dyy + dzz * dzz) +
-                                 3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
-    const double phi = 0.5 * (p.A + 1.0) * seq + 1.5 * (p.A - 1.0) * m - p.sigma_c;
-    if (phi > 0.0) {
-      klink -= 0.5 * (da + db) * p.inv_eps_max;
-      if (klink <= 0.0) {
-        klink = 0.0;
-        nbroken += count;
+    // the von Mises stress is a norm of the deviator: seq(sa + sb) <= seq(sa) + seq(sb), so
+    // phi <= phi_max below; the pair tensor is needed only where phi_max is not clearly
+    // negative (the margin covers the round-off of phi_max)
+    const double t1 = 0.5 * (p.A + 1.0) * scale * (a.seq + b.seq);
+    const double t2 = 1.5 * (p.A - 1.0) * scale * (a.mean + b.mean);
+    const double phi_max = t1 + t2 - p.sigma_c;
+    if (phi_max > -1.0e-12 * (t1 + std::fabs(t2) + p.sigma_c)) {
+      double s[6];
+      for (int k = 0; k < 6; k++) s[k] = scale * (a.s[k] + b.s[k]);
+      const double m = (s[0] + s[1] + s[2]) / 3.0;
+      const double dxx = s[0] - m, dyy = s[1] - m, dzz = s[2] - m;
+      const double seq = std::sqrt(1.5 * (dxx * dxx + dyy * dyy + dzz * dzz) +
+                                   3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
+      const double phi = 0.5 * (p.A + 1.0) * seq + 1.5 * (p.A - 1.0) * m - p.sigma_c;
+      if (phi > 0.0) {
+        klink -= 0.5 * (a.deps + b.deps) * p.inv_eps_max;
+        if (klink <= 0.0) {
+          klink = 0.0;
+          nbroken += count;
+        }
+        return klink;
       }
-      return klink;
     }
   }
   if (klink < 1.0 && p.bondable && -sigma >= p.smin) {
@@ -95,7 +108,7 @@ inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, c
       W = p.Wmin + (p.Wmax - p.Wmin) * (-sigma - p.smin) / (p.smax - p.smin);
       W = (W < p.Wmax) ? p.Wmax : ((W > p.Wmin) ? p.Wmin : W);
     }
-    const double dk = (dwa + dwb) / W;
+    const double dk = (a.dw + b.dw) / W;
     if (dk > 0.0) {
       if (klink == 0.0) nformed += count;
       klink = (klink + dk > 1.0) ? 1.0 : klink + dk;

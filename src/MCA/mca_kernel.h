@@ -14,6 +14,14 @@
 
 #include <cmath>
 
+// the per-pair helpers of the hot loops: inlined even where the compiler's size heuristics
+// would keep a call (measured: -7% time for the elastic pair, 2D block of 60,000)
+#if defined(__GNUC__)
+#define MCA_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define MCA_ALWAYS_INLINE inline
+#endif
+
 namespace LAMMPS_NS {
 namespace MCA_NS {
 
@@ -79,10 +87,11 @@ namespace MCA_NS {
 
   // eqs. (5)-(6): dr, and the tangential increment from the contact-point velocity
   //   v_t = (v_b - v_a)_t - (q_a w_a + q_b w_b) x n
-  // pa, pb: unscaled contact arms d/2 (1 + eps) of a and b; rm, rminv: the mid-step length
-  // and its reciprocal (from elongation(), same step)
+  // pa, pb: unscaled contact arms d/2 (1 + eps) of a and b; rminv: the reciprocal of the
+  // mid-step length rm, sm = rm / (pa + pb) (the arms' scale at mid-step; from elongation()
+  // and the kinematic pass, same step)
   template <int D>
-  inline void pair_kinematics_mid(const double *dx, double r, double rm, double rminv,
+  inline void pair_kinematics_mid(const double *dx, double r, double rminv, double sm,
                                   const double *va, const double *vb, const double *wa,
                                   const double *wb, double pa, double pb, double dt,
                                   PairKinematics &k)
@@ -92,8 +101,7 @@ namespace MCA_NS {
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     double nm[3];
     mid_step_direction<D>(dx, dv, dt, rminv, nm);
-    const double s = rm / (pa + pb);
-    const double qa = pa * s, qb = pb * s;
+    const double qa = pa * sm, qb = pb * sm;
     const double vn = dot<D>(dv, nm);
     double vt[3];
     if (D == 3) {
@@ -125,7 +133,7 @@ namespace MCA_NS {
   {
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     const double rm = mid_step_length<D>(dx, r, dv, dt);
-    pair_kinematics_mid<D>(dx, r, rm, 1.0 / rm, va, vb, wa, wb, pa, pb, dt, k);
+    pair_kinematics_mid<D>(dx, r, 1.0 / rm, rm / (pa + pb), va, vb, wa, wb, pa, pb, dt, k);
   }
 
   // Pair stiffness and weights of eqs. (5)-(6), a = 2G, d = diameter:

@@ -8,10 +8,12 @@
      pass 1  force_pass(): elastic increments (5)-(6) with B = (K - 2G/3) d theta,
              contact law, forces, torques, average stress tensor (7) (reverse comm)
      finish_atoms(): 2D plane-strain sigma_zz, per-automaton store, energy
-   With fix mca/plasticity pass 1 is staged:
-     increment_pass(): increments and the trial tensor (7) (reverse comm)
+   With fix mca/plasticity or fix mca/bond pass 1 is staged:
+     increment_pass(): increments, trial forces and torques, the trial tensor (7)
+             (reverse comm)
      atom_stage(): radial return (8) by the fix, M and sigma_mean to ghosts
-     force_pass(): plastic correction of each pair, then forces as above
+     correction_pass(): plastic correction and bond kinetics of each pair; the force
+             correction of the pairs they changed
 ------------------------------------------------------------------------- */
 
 #include "pair_mca.h"
@@ -59,7 +61,7 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;
   beyond_contact = 1;    // keep the history of stretched links across rebuilds
-  comm_forward = 10;     // with fix mca/bond: M, mean stress, tensor, d eps_eq, dw
+  comm_forward = 11;     // with fix mca/bond: M, mean stress, tensor, its sigma_eq, d eps_eq, dw
   comm_reverse = 16;
 
   packing = Packing::AUTO;
@@ -82,7 +84,7 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   de = stress = counts = nullptr;
   dtheta = theta = invvol = Mfac = smean = nullptr;
   tens = nullptr;
-  depsv = dwv = nullptr;
+  depsv = dwv = tseq = nullptr;
   rev_de = 0;
   fix_plastic = nullptr;
   fix_bond = nullptr;
@@ -137,6 +139,7 @@ void PairMCA::destroy_scratch()
   memory->destroy(tens);
   memory->destroy(depsv);
   memory->destroy(dwv);
+  memory->destroy(tseq);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -332,7 +335,9 @@ void PairMCA::init_style()
   if (!fix_history) {
     fix_history = dynamic_cast<FixNeighHistory *>(
         modify->replace_fix(std::string(HISTORY_ID) + "_DUMMY",
-                            fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID, (int) NHISTORY), 1));
+                            fmt::format("{} all NEIGH_HISTORY {}", HISTORY_ID,
+                                        domain->dimension == 2 ? nhistory<2>() : nhistory<3>()),
+                            1));
     fix_history->pair = this;
     fix_dummy = nullptr;
   }
@@ -558,6 +563,7 @@ void PairMCA::grow_scratch()
   memory->create(tens, nmax, 6, "pair:mca:tens");
   memory->create(depsv, nmax, "pair:mca:depsv");
   memory->create(dwv, nmax, "pair:mca:dwv");
+  memory->create(tseq, nmax, "pair:mca:tseq");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -603,9 +609,9 @@ template <int D> void PairMCA::step(bool update_state, bool staged)
   if (staged) {
     increment_pass<D>();
     atom_stage();
-    force_pass<D, true>(update_state);
+    correction_pass<D>();
   } else {
-    force_pass<D, false>(update_state);
+    force_pass<D>(update_state);
   }
 }
 
@@ -614,10 +620,10 @@ template <int D> void PairMCA::step(bool update_state, bool staged)
    negates a record when it hands it to the other atom; H_MARK undoes that.
 ------------------------------------------------------------------------- */
 
-static inline void canonical_record(double *h)
+template <int D> static inline void canonical_record(double *h)
 {
   if (h[PairMCA::H_MARK] < 0.0)
-    for (int k = 0; k < PairMCA::NHISTORY; k++) h[k] = -h[k];
+    for (int k = 0; k < PairMCA::nhistory<D>(); k++) h[k] = -h[k];
 }
 
 /* ----------------------------------------------------------------------
@@ -673,7 +679,7 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
       if (rigid[itype] && rigid[jtype]) continue;    // tool-tool pairs carry nothing
-      double *h = &allhist[NHISTORY * jj];
+      double *h = &allhist[nhistory<D>() * jj];
       const bool flip = tag[i] > tag[j];
       const int a = flip ? j : i, b = flip ? i : j;
       const double dx[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], D == 3 ? x[b][2] - x[a][2] : 0.0};
@@ -681,19 +687,19 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
       const double r0 = radius[a] + radius[b];
 
       if (touch[jj]) {
-        canonical_record(h);
+        canonical_record<D>(h);
         const double klink = h[H_KLINK];
         const bool gone = (klink == 0.0) ? (rsq >= r0 * r0) : (rsq >= cutsq[itype][jtype]);
         if (gone) {    // contact separated, or link stretched out of range
           touch[jj] = 0;
-          for (int k = 0; k < NHISTORY; k++) h[k] = 0.0;
+          for (int k = 0; k < nhistory<D>(); k++) h[k] = 0.0;
           continue;
         }
       } else {
         if (rsq >= r0 * r0 * tol2) continue;
         const bool linkable = !links_made && (itype == jtype || linkinit[itype][jtype]);
         if (!linkable && rsq >= r0 * r0) continue;
-        for (int k = 0; k < NHISTORY; k++) h[k] = 0.0;
+        for (int k = 0; k < nhistory<D>(); k++) h[k] = 0.0;
         h[H_MARK] = 1.0;
         h[H_KLINK] = linkable ? 1.0 : 0.0;
         // stress-free start in the current geometry: q_a + q_b = r
@@ -718,11 +724,15 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
       if (!update_state) continue;
 
       // d theta = tr de: the tangential part of de (7) has no trace, so the elongation
-      // is all this pass needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0
-      double qa, qb;
-      contact_arms(h, radius[a], radius[b], r, qa, qb);
+      // is all this pass needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0, with the
+      // contact arms q = p r / (pa + pb) of contact_arms()
+      const double pa = radius[a] * (1.0 + h[H_EPSA]), pb = radius[b] * (1.0 + h[H_EPSB]);
+      const double pinv = 1.0 / (pa + pb);
+      double rm;
       // S0 / r0 = face r0
-      const double w = cell.face * r0 * elongation<D>(dx, r, v[a], v[b], dt, p.rm, p.rminv);
+      const double w = cell.face * r0 * elongation<D>(dx, r, v[a], v[b], dt, rm, p.rminv);
+      p.sm = rm * pinv;
+      const double qa = pa * (r * pinv), qb = pb * (r * pinv);
       dtheta[a] += w * qa * invvol[a];
       dtheta[b] += w * qb * invvol[b];
     }
@@ -747,7 +757,8 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
    normal and tangential increments, then the contact law (compression only, Coulomb)
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::increment_pair(const ActivePair &p, PairKinematics &kin)
+template <int D>
+MCA_ALWAYS_INLINE void PairMCA::increment_pair(const ActivePair &p, PairKinematics &kin)
 {
   double **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
@@ -755,14 +766,14 @@ template <int D> void PairMCA::increment_pair(const ActivePair &p, PairKinematic
   const int ta = atom->type[a], tb = atom->type[b];
   const double ra = radius[a], rb = radius[b];
   double *h = p.h;
-  double *taul = &h[H_TAUL], *tauc = &h[H_TAUC];
+  double *taul = &h[H_TAUL], *tauc = &h[h_tauc<D>()];
   const double klink = h[H_KLINK];
   // the linked part's traction lives while k_link > 0, the contact part's while
   // k_link < 1 (a contact part appears stress-free when a link starts to break)
   const bool linked = klink > 0.0, contact = klink < 1.0;
   const double dt = update->dt;
 
-  pair_kinematics_mid<D>(p.dx, p.r, p.rm, p.rminv, v[a], v[b], omega[a], omega[b],
+  pair_kinematics_mid<D>(p.dx, p.r, p.rminv, p.sm, v[a], v[b], omega[a], omega[b],
                          ra * (1.0 + h[H_EPSA]), rb * (1.0 + h[H_EPSB]), dt, kin);
   // eq. (6), 3D: tau follows the contact plane and the pair's spin about n. (2D keeps
   // tau as its component along t = z x n, which turns with the pair by itself.)
@@ -802,7 +813,7 @@ template <int D> void PairMCA::increment_pair(const ActivePair &p, PairKinematic
 template <int D> inline void PairMCA::contact_law(double *h, double mu_ab)
 {
   if (!(h[H_KLINK] > 0.0) && h[H_SIGMA] > 0.0) h[H_SIGMA] = 0.0;
-  coulomb_limit<D == 2 ? 1 : 3>(&h[H_TAUC], MIN(h[H_SIGMA], 0.0), mu_ab);
+  coulomb_limit<D == 2 ? 1 : 3>(&h[h_tauc<D>()], MIN(h[H_SIGMA], 0.0), mu_ab);
 }
 
 /* ----------------------------------------------------------------------
@@ -825,20 +836,20 @@ static inline void static_kinematics(const double *dx, double r, PairKinematics 
 ------------------------------------------------------------------------- */
 
 template <int D>
-inline void PairMCA::traction_force(const ActivePair &p, const PairKinematics &kin, double *F) const
+inline void PairMCA::traction_force(const ActivePair &p, const double *n, const double *vt,
+                                    double *F) const
 {
   const double *h = p.h;
-  const double *n = kin.n;
   const double S0 = cell.face_area(atom->radius[p.a] + atom->radius[p.b]);
   const double klink = h[H_KLINK];
   const double sigma = h[H_SIGMA];
-  const double *taul = &h[H_TAUL], *tauc = &h[H_TAUC];
+  const double *taul = &h[H_TAUL], *tauc = &h[h_tauc<D>()];
   if (D == 2) {
     // tangential traction along t = z x n = (-n_y, n_x)
     double sn = sigma, ts = taul[0];
     if (klink < 1.0) {
       const double visc = eta[atom->type[p.a]][atom->type[p.b]];
-      const double vts = -kin.vt[0] * n[1] + kin.vt[1] * n[0];
+      const double vts = -vt[0] * n[1] + vt[1] * n[0];
       sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
       ts = klink * taul[0] + (1.0 - klink) * (tauc[0] + visc * vts);
     }
@@ -851,7 +862,7 @@ inline void PairMCA::traction_force(const ActivePair &p, const PairKinematics &k
     const double visc = eta[atom->type[p.a]][atom->type[p.b]];
     const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
     for (int d = 0; d < 3; d++)
-      F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * kin.vt[d]));
+      F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * vt[d]));
   }
 }
 
@@ -863,14 +874,13 @@ template <int D>
 inline void PairMCA::add_strain(const ActivePair &p, const PairKinematics &kin, double qa,
                                 double qb)
 {
-  const double r0 = atom->radius[p.a] + atom->radius[p.b];
-  const double S0 = cell.face_area(r0);
+  // S0 / r0 = face r0
+  const double w = cell.face * (atom->radius[p.a] + atom->radius[p.b]);
   const double *n = kin.n;
-  const double r0inv = 1.0 / r0;
-  const double e[3] = {(kin.dr * n[0] + kin.dl[0]) * r0inv, (kin.dr * n[1] + kin.dl[1]) * r0inv,
-                       (kin.dr * n[2] + kin.dl[2]) * r0inv};
-  add_face_tensor<D>(de[p.a], S0 * qa * invvol[p.a], n, e);
-  add_face_tensor<D>(de[p.b], S0 * qb * invvol[p.b], n, e);
+  const double e[3] = {kin.dr * n[0] + kin.dl[0], kin.dr * n[1] + kin.dl[1],
+                       kin.dr * n[2] + kin.dl[2]};
+  add_face_tensor<D>(de[p.a], w * qa * invvol[p.a], n, e);
+  add_face_tensor<D>(de[p.b], w * qb * invvol[p.b], n, e);
 }
 
 /* ----------------------------------------------------------------------
@@ -891,7 +901,7 @@ template <int D> inline bool PairMCA::plastic_correction(const ActivePair &p)
   const double m = 0.5 * (Ma + Mb);
   for (int d = 0; d < (D == 2 ? 1 : 3); d++) {
     h[H_TAUL + d] *= m;
-    h[H_TAUC + d] *= m;
+    h[h_tauc<D>() + d] *= m;
   }
   if (h[H_KLINK] < 1.0) contact_law<D>(h, mu[atom->type[p.a]][atom->type[p.b]]);
   return true;
@@ -908,55 +918,177 @@ template <int D> inline bool PairMCA::bond_kinetics(const ActivePair &p, int cou
   double *h = p.h;
   const int a = p.a, b = p.b;
   const double k0 = h[H_KLINK];
-  const double k1 = fix_bond->kinetics(k0, h[H_SIGMA], atom->type[a], atom->type[b], tens[a],
-                                       tens[b], depsv[a], depsv[b], dwv[a], dwv[b], count);
+  const FixMCABond::AtomShare sa = {tens[a], tseq[a], smean[a], depsv[a], dwv[a]};
+  const FixMCABond::AtomShare sb = {tens[b], tseq[b], smean[b], depsv[b], dwv[b]};
+  const double k1 = fix_bond->kinetics(k0, h[H_SIGMA], atom->type[a], atom->type[b], sa, sb, count);
   if (k1 == k0) return false;
   constexpr int DT = (D == 2) ? 1 : 3;
   if (k0 == 0.0)
     for (int d = 0; d < DT; d++) h[H_TAUL + d] = 0.0;
   if (k0 == 1.0)
-    for (int d = 0; d < DT; d++) h[H_TAUC + d] = 0.0;
+    for (int d = 0; d < DT; d++) h[h_tauc<D>() + d] = 0.0;
   h[H_KLINK] = k1;
   return true;
 }
 
 /* ----------------------------------------------------------------------
-   staged pass 1 (with plasticity): increments and each automaton's trial tensor (7)
+   forces and torques of one pair (F on a, -F on b, torques q n x F; 2D: z only) and its
+   face's share of both automata's tensors (7). Linear in F: the staged step applies the
+   trial force, then the correction F - F_trial of the pairs its stages changed.
+------------------------------------------------------------------------- */
+
+template <int D>
+inline void PairMCA::apply_pair_force(const ActivePair &p, const double *n, const double *F,
+                                      double qa, double qb)
+{
+  double **f = atom->f, **torque = atom->torque;
+  const int a = p.a, b = p.b;
+  const int nlocal = atom->nlocal;
+  const int newton_pair = force->newton_pair;
+  const double nxF[3] = {D == 3 ? n[1] * F[2] - n[2] * F[1] : 0.0,
+                         D == 3 ? n[2] * F[0] - n[0] * F[2] : 0.0, n[0] * F[1] - n[1] * F[0]};
+  if (newton_pair || a < nlocal) {
+    for (int d = 0; d < D; d++) f[a][d] += F[d];
+    if (D == 3)
+      for (int d = 0; d < 3; d++) torque[a][d] += qa * nxF[d];
+    else
+      torque[a][2] += qa * nxF[2];
+  }
+  if (newton_pair || b < nlocal) {
+    for (int d = 0; d < D; d++) f[b][d] -= F[d];
+    if (D == 3)
+      for (int d = 0; d < 3; d++) torque[b][d] += qb * nxF[d];
+    else
+      torque[b][2] += qb * nxF[2];
+  }
+  add_face_tensor<D>(stress[a], qa * invvol[a], n, F);
+  add_face_tensor<D>(stress[b], qb * invvol[b], n, F);
+}
+
+/* ----------------------------------------------------------------------
+   linked and contact pairs and areas of both automata
+------------------------------------------------------------------------- */
+
+inline void PairMCA::count_pair(const ActivePair &p, double klink)
+{
+  const int a = p.a, b = p.b;
+  const double S0 = cell.face_area(atom->radius[a] + atom->radius[b]);
+  const int c = (klink > 0.0) ? 0 : 1;
+  counts[a][c] += 1.0;
+  counts[b][c] += 1.0;
+  counts[a][2] += S0 * klink;
+  counts[b][2] += S0 * klink;
+  counts[a][3] += S0;
+  counts[b][3] += S0;
+}
+
+// the same when the bond kinetics changed a counted pair's k_link from k0 to k1
+inline void PairMCA::recount_pair(const ActivePair &p, double k0, double k1)
+{
+  const int a = p.a, b = p.b;
+  const double dS = cell.face_area(atom->radius[a] + atom->radius[b]) * (k1 - k0);
+  counts[a][2] += dS;
+  counts[b][2] += dS;
+  if ((k0 > 0.0) != (k1 > 0.0)) {
+    const int from = (k0 > 0.0) ? 0 : 1;
+    counts[a][from] -= 1.0;
+    counts[b][from] -= 1.0;
+    counts[a][1 - from] += 1.0;
+    counts[b][1 - from] += 1.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   stored elastic energy of one pair's springs: the stored sigma less its mean-stress part
+   sigma_B (the volumetric energy is the automata's, see finish_atoms); split between the
+   automata this rank owns
+------------------------------------------------------------------------- */
+
+template <int D> inline void PairMCA::tally_pair_energy(const ActivePair &p)
+{
+  const int a = p.a, b = p.b;
+  const int ta = atom->type[a], tb = atom->type[b];
+  const double ra = atom->radius[a], rb = atom->radius[b];
+  const double *h = p.h;
+  const double klink = h[H_KLINK];
+  const double S0 = cell.face_area(ra + rb);
+  const PairLaw law = law_of(ta, tb, ra, rb);
+  const double sigma = h[H_SIGMA];
+  const double sB = law.wa * lam[ta] * theta[a] + law.wb * lam[tb] * theta[b];
+  const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
+  const double ss = sigma - sB;
+  constexpr int DT = (D == 2) ? 1 : 3;
+  const double e = S0 *
+      (wn * ss * ss + klink * dot<DT>(&h[H_TAUL], &h[H_TAUL]) +
+       (1.0 - klink) * dot<DT>(&h[h_tauc<D>()], &h[h_tauc<D>()])) /
+      (2.0 * law.kt);
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
+  const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;
+  if (eflag_global) eng_vdwl += ea + eb;
+  if (eflag_atom) {
+    eatom[a] += ea;
+    eatom[b] += eb;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   per-automaton sums of a pass that starts them: tensor, counts, strain increments
+------------------------------------------------------------------------- */
+
+void PairMCA::zero_sums(bool with_strain)
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) {
+    for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
+    counts[i][0] = counts[i][1] = counts[i][2] = counts[i][3] = 0.0;
+  }
+  if (with_strain)
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k < 6; k++) de[i][k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   staged pass 1 (spec section 3): increments, the trial forces, torques and counts, and
+   each automaton's trial tensor (7)
 ------------------------------------------------------------------------- */
 
 template <int D> void PairMCA::increment_pass()
 {
   double *radius = atom->radius;
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
-  if (strain_wanted)
-    for (int i = 0; i < nall; i++)
-      for (int k = 0; k < 6; k++) de[i][k] = 0.0;
-  if (kins.size() < nactive) kins.resize(active.size());
+  zero_sums(strain_wanted);
   if (trial.size() < nactive) trial.resize(active.size());
+  PairKinematics kin;
 
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
     const ActivePair &p = active[k];
-    PairKinematics &kin = kins[k];
     increment_pair<D>(p, kin);
     double qa, qb;
     contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
     if (strain_wanted) add_strain<D>(p, kin, qa, qb);
     TrialForce &t = trial[k];
-    traction_force<D>(p, kin, t.F);
+    traction_force<D>(p, kin.n, kin.vt, t.F);
+    for (int d = 0; d < 3; d++) {
+      t.n[d] = kin.n[d];
+      t.vt[d] = kin.vt[d];
+    }
     t.qa = qa;
     t.qb = qb;
-    add_face_tensor<D>(stress[p.a], qa * invvol[p.a], kin.n, t.F);
-    add_face_tensor<D>(stress[p.b], qb * invvol[p.b], kin.n, t.F);
+    t.klink = p.h[H_KLINK];
+    apply_pair_force<D>(p, kin.n, t.F, qa, qb);
+    count_pair(p, t.klink);
+    if (evflag)
+      ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, t.F[0], t.F[1], t.F[2],
+                   -p.dx[0], -p.dx[1], -p.dx[2]);
   }
 }
 
 /* ----------------------------------------------------------------------
    staged step 3 (spec section 3): per automaton, the trial tensor with the 2D
-   plane-strain sigma_zz, the radial return (fix mca/plasticity), then the correction
-   factors and mean stresses to the ghosts
+   plane-strain sigma_zz, the radial return (fix mca/plasticity) on a copy, then the
+   correction factors and mean stresses to the ghosts. The trial sums stay in stress:
+   the correction pass adds to them.
 ------------------------------------------------------------------------- */
 
 void PairMCA::atom_stage()
@@ -967,145 +1099,99 @@ void PairMCA::atom_stage()
   }
   double **s = fix_store->astore;
   const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
   const int *type = atom->type;
   const int twod = (domain->dimension == 2);
-  if (twod)
-    for (int i = 0; i < nlocal; i++) {
+  for (int i = 0; i < nlocal; i++) {
+    if (twod) {
       // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
       stress[i][2] = s[i][S_SIGMA + 2] + lam[type[i]] * dtheta[i];
       stress[i][4] = stress[i][5] = 0.0;
     }
+    for (int k = 0; k < 6; k++) tens[i][k] = stress[i][k];
+  }
+  // the ghosts' trial sums are in their owners now; the ghosts collect the corrections
+  for (int i = nlocal; i < nall; i++)
+    for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
   if (fix_plastic)
-    fix_plastic->radial_return(nlocal, stress, Mfac, s);
+    fix_plastic->radial_return(nlocal, tens, Mfac, s);
   else
     for (int i = 0; i < nlocal; i++) Mfac[i] = 1.0;
   for (int i = 0; i < nlocal; i++) {
-    smean[i] = tensor_mean(stress[i]);    // the return keeps the mean
-    if (twod) s[i][S_SIGMA + 2] = stress[i][2];
+    smean[i] = tensor_mean(tens[i]);    // the return keeps the mean
+    if (twod) s[i][S_SIGMA + 2] = tens[i][2];
   }
   if (fix_bond)
     for (int i = 0; i < nlocal; i++) {
-      for (int k = 0; k < 6; k++) tens[i][k] = stress[i][k];
+      tseq[i] = von_mises(tens[i]);
       depsv[i] = equivalent_strain(de[i]);
       dwv[i] = s[i][S_DW];
     }
   comm_stage = FWD_PLASTIC;
-  comm->forward_comm(this, fix_bond ? 10 : 2);
+  comm->forward_comm(this, fix_bond ? 11 : 2);
 }
 
 /* ----------------------------------------------------------------------
-   force pass: (fused) increments, or (staged) the plastic correction; then forces,
-   torques, the average stress tensor (7), counts, energy and virial
+   fused pass 1: increments (real steps), forces, torques, the average stress tensor (7),
+   counts, energy and virial
 ------------------------------------------------------------------------- */
 
-template <int D, bool STAGED> void PairMCA::force_pass(bool update_state)
+template <int D> void PairMCA::force_pass(bool update_state)
 {
-  double **f = atom->f, **torque = atom->torque;
   double *radius = atom->radius;
-  int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int newton_pair = force->newton_pair;
-
-  for (int i = 0; i < nall; i++) {
-    for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
-    counts[i][0] = counts[i][1] = counts[i][2] = counts[i][3] = 0.0;
-  }
-  if (!STAGED && strain_wanted)
-    for (int i = 0; i < nall; i++)
-      for (int k = 0; k < 6; k++) de[i][k] = 0.0;
-  PairKinematics kin_fused;
+  zero_sums(update_state && strain_wanted);
+  PairKinematics kin;
 
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
     const ActivePair &p = active[k];
-    const int a = p.a, b = p.b;
-    double *h = p.h;
-    const PairKinematics &kin = STAGED ? kins[k] : kin_fused;
-    const double ra = radius[a], rb = radius[b];
+    if (update_state)
+      increment_pair<D>(p, kin);
+    else
+      static_kinematics(p.dx, p.r, kin);
     double qa, qb;
+    contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
+    if (update_state && strain_wanted) add_strain<D>(p, kin, qa, qb);
     double F[3];
-    if (STAGED) {
-      bool changed = plastic_correction<D>(p);
-      if (fix_bond) changed |= bond_kinetics<D>(p, newton_pair || a < nlocal);
-      // the arms are the increments' (neither stage changes the strain shares); the trial
-      // force stands unless a stage changed the pair's tractions or link fraction
-      const TrialForce &t = trial[k];
-      qa = t.qa;
-      qb = t.qb;
-      if (changed)
-        traction_force<D>(p, kin, F);
-      else
-        for (int d = 0; d < 3; d++) F[d] = t.F[d];
-    } else {
-      if (update_state)
-        increment_pair<D>(p, kin_fused);
-      else
-        static_kinematics(p.dx, p.r, kin_fused);
-      contact_arms(h, ra, rb, p.r, qa, qb);
-      if (update_state && strain_wanted) add_strain<D>(p, kin, qa, qb);
-      traction_force<D>(p, kin, F);
-    }
-    const double *n = kin.n;
-
-    // torques q n x F (2D: z only)
-    const double nxF[3] = {D == 3 ? n[1] * F[2] - n[2] * F[1] : 0.0,
-                           D == 3 ? n[2] * F[0] - n[0] * F[2] : 0.0, n[0] * F[1] - n[1] * F[0]};
-    if (newton_pair || a < nlocal) {
-      for (int d = 0; d < D; d++) f[a][d] += F[d];
-      if (D == 3)
-        for (int d = 0; d < 3; d++) torque[a][d] += qa * nxF[d];
-      else
-        torque[a][2] += qa * nxF[2];
-    }
-    if (newton_pair || b < nlocal) {
-      for (int d = 0; d < D; d++) f[b][d] -= F[d];
-      if (D == 3)
-        for (int d = 0; d < 3; d++) torque[b][d] += qb * nxF[d];
-      else
-        torque[b][2] += qb * nxF[2];
-    }
-    add_face_tensor<D>(stress[a], qa * invvol[a], n, F);
-    add_face_tensor<D>(stress[b], qb * invvol[b], n, F);
-    const double klink = h[H_KLINK];
-    const double S0 = cell.face_area(ra + rb);
-    if (klink > 0.0) {
-      counts[a][0] += 1.0;
-      counts[b][0] += 1.0;
-      counts[a][2] += S0 * klink;
-      counts[b][2] += S0 * klink;
-    } else {
-      counts[a][1] += 1.0;
-      counts[b][1] += 1.0;
-    }
-    counts[a][3] += S0;
-    counts[b][3] += S0;
-    if (eflag_either) {
-      // stored elastic energy of the pair's springs: the stored sigma less its mean-stress
-      // part sigma_B (the volumetric energy is the automata's, see finish_atoms)
-      const int ta = type[a], tb = type[b];
-      const PairLaw law = law_of(ta, tb, ra, rb);
-      const double sigma = h[H_SIGMA];
-      const double sB = law.wa * lam[ta] * theta[a] + law.wb * lam[tb] * theta[b];
-      const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
-      const double ss = sigma - sB;
-      constexpr int DT = (D == 2) ? 1 : 3;
-      const double e = S0 *
-          (wn * ss * ss + klink * dot<DT>(&h[H_TAUL], &h[H_TAUL]) +
-           (1.0 - klink) * dot<DT>(&h[H_TAUC], &h[H_TAUC])) /
-          (2.0 * law.kt);
-      const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
-      const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;
-      if (eflag_global) eng_vdwl += ea + eb;
-      if (eflag_atom) {
-        eatom[a] += ea;
-        eatom[b] += eb;
-      }
-    }
+    traction_force<D>(p, kin.n, kin.vt, F);
+    apply_pair_force<D>(p, kin.n, F, qa, qb);
+    count_pair(p, p.h[H_KLINK]);
+    if (eflag_either) tally_pair_energy<D>(p);
     // virial: force on a, x_a - x_b
     if (evflag)
-      ev_tally_xyz(a, b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0], -p.dx[1],
-                   -p.dx[2]);
+      ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0],
+                   -p.dx[1], -p.dx[2]);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   staged pass 2: the plastic correction (8) and the bond kinetics (9)-(12) of each pair;
+   where they changed the pair, the force correction F - F_trial and the counts' change
+   (spec section 3, step 4); energy from the final state
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::correction_pass()
+{
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  const size_t np = nactive;
+  for (size_t k = 0; k < np; k++) {
+    const ActivePair &p = active[k];
+    bool changed = plastic_correction<D>(p);
+    if (fix_bond) changed |= bond_kinetics<D>(p, newton_pair || p.a < nlocal);
+    if (changed) {
+      // the arms are the increments' (neither stage changes the strain shares)
+      const TrialForce &t = trial[k];
+      double F[3];
+      traction_force<D>(p, t.n, t.vt, F);
+      const double dF[3] = {F[0] - t.F[0], F[1] - t.F[1], F[2] - t.F[2]};
+      apply_pair_force<D>(p, t.n, dF, t.qa, t.qb);
+      const double klink = p.h[H_KLINK];
+      if (klink != t.klink) recount_pair(p, t.klink, klink);
+      if (evflag)
+        ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, dF[0], dF[1], dF[2], -p.dx[0],
+                     -p.dx[1], -p.dx[2]);
+    }
+    if (eflag_either) tally_pair_energy<D>(p);
   }
 }
 
@@ -1190,6 +1276,7 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
       buf[m++] = smean[i];
       if (fix_bond) {
         for (int c = 0; c < 6; c++) buf[m++] = tens[i][c];
+        buf[m++] = tseq[i];
         buf[m++] = depsv[i];
         buf[m++] = dwv[i];
       }
@@ -1212,6 +1299,7 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
       smean[i] = buf[m++];
       if (fix_bond) {
         for (int c = 0; c < 6; c++) tens[i][c] = buf[m++];
+        tseq[i] = buf[m++];
         depsv[i] = buf[m++];
         dwv[i] = buf[m++];
       }
@@ -1391,10 +1479,10 @@ void *PairMCA::extract(const char *str, int &dim)
 double PairMCA::memory_usage()
 {
   // per-automaton scratch: de, stress, tens (6 each), counts (4), dtheta, theta, invvol, Mfac,
-  // smean, depsv, dwv; per-pair scratch: the active pairs, their kinematics and trial forces
-  const double atoms = static_cast<double>(nmax) * (6 + 6 + 6 + 4 + 7) * sizeof(double);
+  // smean, depsv, dwv, tseq; per-pair scratch: the active pairs, their kinematics and trial
+  // forces
+  const double atoms = static_cast<double>(nmax) * (6 + 6 + 6 + 4 + 8) * sizeof(double);
   const double pairs = static_cast<double>(active.capacity()) * sizeof(ActivePair) +
-      static_cast<double>(kins.capacity()) * sizeof(MCA_NS::PairKinematics) +
       static_cast<double>(trial.capacity()) * sizeof(TrialForce);
   return Pair::memory_usage() + atoms + pairs;
 }

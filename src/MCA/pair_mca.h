@@ -26,18 +26,19 @@ namespace LAMMPS_NS {
 
 class PairMCA : public Pair {
  public:
-  // per-pair history record (one per half-list pair, canonical orientation: a = lower tag)
+  // per-pair history record (one per half-list pair, canonical orientation: a = lower tag);
+  // 7 values in 2D, 11 in 3D (the tangential tractions have 1 or 3 components)
   enum History {
-    H_MARK = 0,              // +1 as written; -1 after FixNeighHistory's negating transfer
-    H_SIGMA,                 // normal specific force (Pa), tension > 0
-    H_TAUL,                  // 3: tangential traction of the linked part on a (Pa);
-                             //    2D: one value, the component along t = z x n
-    H_TAUC = H_TAUL + 3,     // 3: tangential traction of the contact part on a (Pa); 2D: one
-    H_KLINK = H_TAUC + 3,    // link fraction k_link in [0,1]
-    H_EPSA,                  // accumulated strain share of a: q_a = d_a/2 (1 + eps_a)
-    H_EPSB,                  // accumulated strain share of b
-    NHISTORY
+    H_MARK = 0,    // +1 as written; -1 after FixNeighHistory's negating transfer
+    H_SIGMA,       // normal specific force (Pa), tension > 0
+    H_KLINK,       // link fraction k_link in [0,1]
+    H_EPSA,        // accumulated strain share of a: q_a = d_a/2 (1 + eps_a)
+    H_EPSB,        // accumulated strain share of b
+    H_TAUL         // tangential traction of the linked part on a (Pa), 3 components; 2D: one
+                   // value, the component along t = z x n. Then the contact part's, h_tauc<D>
   };
+  template <int D> static constexpr int h_tauc() { return H_TAUL + (D == 2 ? 1 : 3); }
+  template <int D> static constexpr int nhistory() { return H_TAUL + 2 * (D == 2 ? 1 : 3); }
   // per-automaton store (fix STORE/ATOM, migrates and restarts)
   enum Store {
     S_SIGMA = 0,    // 6: average stress tensor xx yy zz xy xz yz (Pa); 2D: zz is state
@@ -129,6 +130,7 @@ class PairMCA : public Pair {
   double **tens;      // returned trial tensor (fix mca/bond: the pair tensor, eq. 9)
   double *depsv;      // equivalent strain increment of this step (fix mca/bond)
   double *dwv;        // plastic work increment of this step (fix mca/bond)
+  double *tseq;       // von Mises stress of tens (fix mca/bond)
   int comm_stage;
   int rev_de;    // 1 if the final reverse communication carries de
 
@@ -138,18 +140,20 @@ class PairMCA : public Pair {
     int a, b;        // a = lower tag
     double r;        // distance
     double dx[3];    // x_b - x_a
-    double rm;       // mid-step length and its reciprocal (pass 0, real steps only)
-    double rminv;
+    double rminv;    // reciprocal of the mid-step length rm (pass 0, real steps only)
+    double sm;       // rm / (pa + pb): the contact arms' scale at mid-step
   };
   std::vector<ActivePair> active;    // the first nactive entries are this step's pairs
   size_t nactive = 0;
-  std::vector<MCA_NS::PairKinematics> kins;    // their kinematics (staged step only)
-  // staged step: each pair's contact arms and trial traction force from the increments; the
-  // force pass reuses them when neither the plastic correction nor the bond kinetics
-  // changed the pair (the arms never change between the two)
+  // staged step: what the correction pass needs of each pair's increments: the trial force
+  // (applied by the increment pass), the contact arms (the corrections never change them),
+  // the normal and the contact points' tangential velocity (to remake the force of a pair
+  // the corrections changed), and the k_link the trial force and counts were made with
   struct TrialForce {
     double F[3];
+    double n[3], vt[3];
     double qa, qb;
+    double klink;
   };
   std::vector<TrialForce> trial;
 
@@ -164,7 +168,9 @@ class PairMCA : public Pair {
   template <int D> void kinematic_pass(bool update_state);
   template <int D> void increment_pass();
   void atom_stage();
-  template <int D, bool STAGED> void force_pass(bool update_state);
+  template <int D> void force_pass(bool update_state);
+  template <int D> void correction_pass();
+  void zero_sums(bool with_strain);
   void finish_atoms(bool update_state, bool first_links, bool staged);
   // one sum: NaN or inf in any term makes it non-finite (an overflow of huge finite values is
   // reported too, and is as fatal)
@@ -189,10 +195,16 @@ class PairMCA : public Pair {
   template <int D> void increment_pair(const ActivePair &p, MCA_NS::PairKinematics &kin);
   template <int D> void contact_law(double *h, double mu_ab);
   template <int D>
-  void traction_force(const ActivePair &p, const MCA_NS::PairKinematics &kin, double *F) const;
+  void traction_force(const ActivePair &p, const double *n, const double *vt, double *F) const;
   template <int D>
   void add_strain(const ActivePair &p, const MCA_NS::PairKinematics &kin, double qa, double qb);
   template <int D> bool plastic_correction(const ActivePair &p);
+  template <int D>
+  void apply_pair_force(const ActivePair &p, const double *n, const double *F, double qa,
+                        double qb);
+  void count_pair(const ActivePair &p, double klink);
+  void recount_pair(const ActivePair &p, double k0, double k1);
+  template <int D> void tally_pair_energy(const ActivePair &p);
   template <int D> bool bond_kinetics(const ActivePair &p, int count);
 };
 
