@@ -71,6 +71,13 @@ namespace MCA_NS {
     return rm;
   }
 
+  // unit vector a -> b at the end of the step, dx = x_b - x_a, r = |dx|
+  template <int D> inline void unit_normal(const double *dx, double r, double *n)
+  {
+    const double rinv = 1.0 / r;
+    for (int d = 0; d < 3; ++d) n[d] = (D == 3 || d < 2) ? dx[d] * rinv : 0.0;
+  }
+
   // eq. (5): elongation increment dr = (v_b - v_a).n_mid dt (the kinematic pass needs no more);
   // also gives the mid-step length rm and 1/rm, which pair_kinematics_mid reuses
   template <int D>
@@ -96,8 +103,7 @@ namespace MCA_NS {
                                   const double *wb, double pa, double pb, double dt,
                                   PairKinematics &k)
   {
-    const double rinv = 1.0 / r;
-    for (int d = 0; d < 3; ++d) k.n[d] = (D == 3 || d < 2) ? dx[d] * rinv : 0.0;
+    unit_normal<D>(dx, r, k.n);
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     double nm[3];
     mid_step_direction<D>(dx, dv, dt, rminv, nm);

@@ -890,10 +890,9 @@ inline void PairMCA::add_strain(const ActivePair &p, const PairKinematics &kin, 
      tau'   = tau (M_a + M_b) / 2
 ------------------------------------------------------------------------- */
 
-template <int D> inline bool PairMCA::plastic_correction(const ActivePair &p)
+template <int D> inline void PairMCA::plastic_correction(const ActivePair &p)
 {
   const double Ma = Mfac[p.a], Mb = Mfac[p.b];
-  if (Ma == 1.0 && Mb == 1.0) return false;
   double *h = p.h;
   const double sa = smean[p.a], sb = smean[p.b];
   const double s = h[H_SIGMA];
@@ -904,31 +903,33 @@ template <int D> inline bool PairMCA::plastic_correction(const ActivePair &p)
     h[h_tauc<D>() + d] *= m;
   }
   if (h[H_KLINK] < 1.0) contact_law<D>(h, mu[atom->type[p.a]][atom->type[p.b]]);
-  return true;
 }
 
 /* ----------------------------------------------------------------------
-   eqs. (9)-(12), by fix mca/bond: fracture and bonding change k_link. The part that
-   appears starts stress-free: the linked traction when a contact bonds, the contact
-   traction when a full link starts to break.
+   eqs. (9)-(12), by fix mca/bond: fracture and bonding change k_link (the new value from
+   bond_kinetics, set by set_link). The part that appears starts stress-free: the linked
+   traction when a contact bonds, the contact traction when a full link starts to break.
 ------------------------------------------------------------------------- */
 
-template <int D> inline bool PairMCA::bond_kinetics(const ActivePair &p, int count)
+inline double PairMCA::bond_kinetics(const ActivePair &p, int count) const
 {
-  double *h = p.h;
+  const double *h = p.h;
   const int a = p.a, b = p.b;
-  const double k0 = h[H_KLINK];
   const FixMCABond::AtomShare sa = {tens[a], tseq[a], smean[a], depsv[a], dwv[a]};
   const FixMCABond::AtomShare sb = {tens[b], tseq[b], smean[b], depsv[b], dwv[b]};
-  const double k1 = fix_bond->kinetics(k0, h[H_SIGMA], atom->type[a], atom->type[b], sa, sb, count);
-  if (k1 == k0) return false;
+  return fix_bond->kinetics(h[H_KLINK], h[H_SIGMA], atom->type[a], atom->type[b], sa, sb, count);
+}
+
+template <int D> inline void PairMCA::set_link(const ActivePair &p, double k1)
+{
+  double *h = p.h;
+  const double k0 = h[H_KLINK];
   constexpr int DT = (D == 2) ? 1 : 3;
   if (k0 == 0.0)
     for (int d = 0; d < DT; d++) h[H_TAUL + d] = 0.0;
   if (k0 == 1.0)
     for (int d = 0; d < DT; d++) h[h_tauc<D>() + d] = 0.0;
   h[H_KLINK] = k1;
-  return true;
 }
 
 /* ----------------------------------------------------------------------
@@ -1057,7 +1058,7 @@ template <int D> void PairMCA::increment_pass()
 {
   double *radius = atom->radius;
   zero_sums(strain_wanted);
-  if (trial.size() < nactive) trial.resize(active.size());
+  if (trial_vt.size() < nactive) trial_vt.resize(active.size());
   PairKinematics kin;
 
   const size_t np = nactive;
@@ -1067,19 +1068,13 @@ template <int D> void PairMCA::increment_pass()
     double qa, qb;
     contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
     if (strain_wanted) add_strain<D>(p, kin, qa, qb);
-    TrialForce &t = trial[k];
-    traction_force<D>(p, kin.n, kin.vt, t.F);
-    for (int d = 0; d < 3; d++) {
-      t.n[d] = kin.n[d];
-      t.vt[d] = kin.vt[d];
-    }
-    t.qa = qa;
-    t.qb = qb;
-    t.klink = p.h[H_KLINK];
-    apply_pair_force<D>(p, kin.n, t.F, qa, qb);
-    count_pair(p, t.klink);
+    double F[3];
+    traction_force<D>(p, kin.n, kin.vt, F);
+    for (int d = 0; d < 3; d++) trial_vt[k].v[d] = kin.vt[d];
+    apply_pair_force<D>(p, kin.n, F, qa, qb);
+    count_pair(p, p.h[H_KLINK]);
     if (evflag)
-      ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, t.F[0], t.F[1], t.F[2],
+      ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, F[0], F[1], F[2],
                    -p.dx[0], -p.dx[1], -p.dx[2]);
   }
 }
@@ -1172,21 +1167,41 @@ template <int D> void PairMCA::force_pass(bool update_state)
 
 template <int D> void PairMCA::correction_pass()
 {
+  double *radius = atom->radius;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
     const ActivePair &p = active[k];
-    bool changed = plastic_correction<D>(p);
-    if (fix_bond) changed |= bond_kinetics<D>(p, newton_pair || p.a < nlocal);
+    const double k0 = p.h[H_KLINK];
+    const double *vt = trial_vt[k].v;
+    // a pair about to change: its trial force remade exactly as the increment pass made it
+    // (same record, normal, arms and contact-point velocity; the corrections change neither
+    // the strain shares nor the arms)
+    double n[3], qa, qb, Ft[3];
+    bool changed = false;
+    auto remake_trial = [&]() {
+      unit_normal<D>(p.dx, p.r, n);
+      contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
+      traction_force<D>(p, n, vt, Ft);
+      changed = true;
+    };
+    if (Mfac[p.a] != 1.0 || Mfac[p.b] != 1.0) {
+      remake_trial();
+      plastic_correction<D>(p);
+    }
+    if (fix_bond) {
+      const double k1 = bond_kinetics(p, newton_pair || p.a < nlocal);
+      if (k1 != k0) {
+        if (!changed) remake_trial();
+        set_link<D>(p, k1);
+        recount_pair(p, k0, k1);
+      }
+    }
     if (changed) {
-      // the arms are the increments' (neither stage changes the strain shares)
-      const TrialForce &t = trial[k];
       double F[3];
-      traction_force<D>(p, t.n, t.vt, F);
-      const double dF[3] = {F[0] - t.F[0], F[1] - t.F[1], F[2] - t.F[2]};
-      apply_pair_force<D>(p, t.n, dF, t.qa, t.qb);
-      const double klink = p.h[H_KLINK];
-      if (klink != t.klink) recount_pair(p, t.klink, klink);
+      traction_force<D>(p, n, vt, F);
+      const double dF[3] = {F[0] - Ft[0], F[1] - Ft[1], F[2] - Ft[2]};
+      apply_pair_force<D>(p, n, dF, qa, qb);
       if (evflag)
         ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, dF[0], dF[1], dF[2], -p.dx[0],
                      -p.dx[1], -p.dx[2]);
@@ -1479,10 +1494,10 @@ void *PairMCA::extract(const char *str, int &dim)
 double PairMCA::memory_usage()
 {
   // per-automaton scratch: de, stress, tens (6 each), counts (4), dtheta, theta, invvol, Mfac,
-  // smean, depsv, dwv, tseq; per-pair scratch: the active pairs, their kinematics and trial
-  // forces
+  // smean, depsv, dwv, tseq; per-pair scratch: the active pairs and (staged step) their
+  // contact-point velocities
   const double atoms = static_cast<double>(nmax) * (6 + 6 + 6 + 4 + 8) * sizeof(double);
   const double pairs = static_cast<double>(active.capacity()) * sizeof(ActivePair) +
-      static_cast<double>(trial.capacity()) * sizeof(TrialForce);
+      static_cast<double>(trial_vt.capacity()) * sizeof(TrialVelocity);
   return Pair::memory_usage() + atoms + pairs;
 }

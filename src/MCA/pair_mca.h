@@ -145,17 +145,12 @@ class PairMCA : public Pair {
   };
   std::vector<ActivePair> active;    // the first nactive entries are this step's pairs
   size_t nactive = 0;
-  // staged step: what the correction pass needs of each pair's increments: the trial force
-  // (applied by the increment pass), the contact arms (the corrections never change them),
-  // the normal and the contact points' tangential velocity (to remake the force of a pair
-  // the corrections changed), and the k_link the trial force and counts were made with
-  struct TrialForce {
-    double F[3];
-    double n[3], vt[3];
-    double qa, qb;
-    double klink;
+  // staged step: each pair's contact-point tangential velocity from the increments (the
+  // correction pass remakes the trial force of the pairs it changes from it)
+  struct TrialVelocity {
+    double v[3];
   };
-  std::vector<TrialForce> trial;
+  std::vector<TrialVelocity> trial_vt;
 
   void allocate();
   void grow_scratch();
@@ -198,14 +193,15 @@ class PairMCA : public Pair {
   void traction_force(const ActivePair &p, const double *n, const double *vt, double *F) const;
   template <int D>
   void add_strain(const ActivePair &p, const MCA_NS::PairKinematics &kin, double qa, double qb);
-  template <int D> bool plastic_correction(const ActivePair &p);
+  template <int D> void plastic_correction(const ActivePair &p);
   template <int D>
   void apply_pair_force(const ActivePair &p, const double *n, const double *F, double qa,
                         double qb);
   void count_pair(const ActivePair &p, double klink);
   void recount_pair(const ActivePair &p, double k0, double k1);
   template <int D> void tally_pair_energy(const ActivePair &p);
-  template <int D> bool bond_kinetics(const ActivePair &p, int count);
+  double bond_kinetics(const ActivePair &p, int count) const;
+  template <int D> void set_link(const ActivePair &p, double k1);
 };
 
 }    // namespace LAMMPS_NS
