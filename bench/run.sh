@@ -2,17 +2,19 @@
 # Throughput of pair_style mca side by side with LAMMPS's own granular styles and BPM on the
 # same configurations, 1 and 2 MPI ranks, in one invocation (bench/README.md).
 #   bench/run.sh [path/to/lmp]       (default: build/lmp)
-# Configurations: 2d = in.block2d (hexagonal, 60,401 automata), 3d = in.block3d (fcc,
-# 105,341 automata), both compressed; fsw = stage 3 of the FSW quick deck (examples/fsw,
-# fracture and bonding happening; MCA only, the peers have no such model).
+# Configurations: 2d = in.block2d (hexagonal, 60,300 automata, periodic in x), 3d =
+# in.block3d (fcc, 102,000 automata, periodic in x and y), both compressed; fsw = stage 3
+# of the FSW quick deck (examples/fsw, fracture and bonding happening; MCA only, the peers
+# have no such model).
 # Styles: mca (elastic), mca_plastic (fix mca/plasticity, past yield), mca_full (plasticity
 # and fix mca/bond), hooke = gran/hooke/history, granular = hooke + linear_history, bpm =
 # bond_style bpm/rotational + pair granular contacts.
 # Prints automaton-steps per second per core for each, the ratios MCA / peer, the 2-rank
 # speedups and the peak memory (max RSS summed over the ranks) per automaton.
-# Environment: MCA_BENCH_REPEAT (best of R runs, default 2), MCA_BENCH_STEPS2D (1000),
-# MCA_BENCH_STEPS3D (200), MCA_BENCH_GEOMS ("2d 3d fsw"), MCA_BENCH_STYLES, MCA_BENCH_EXTRA
-# (more -var settings for the block decks, e.g. "-var nx 30 -var ny 20" for a quick check).
+# Environment: MCA_BENCH_REPEAT (best of R runs, round robin over the cases, default 2),
+# MCA_BENCH_STEPS2D (1000), MCA_BENCH_STEPS3D (200), MCA_BENCH_GEOMS ("2d 3d fsw"),
+# MCA_BENCH_STYLES, MCA_BENCH_EXTRA (more -var settings for the block decks, e.g.
+# "-var nx 30 -var ny 20" for a quick check).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=$(readlink -f "${1:-$here/../build/lmp}")
@@ -51,24 +53,32 @@ one_run() {
   echo "$(echo "$line" | awk '{print $4, $6, $9, $12}') $(awk '{s += $2} END {print s}' "$log.rss")"
 }
 
+# Round robin: every repetition runs each case once, so all cases sample the same phases of
+# a shared host's load (a slow phase would otherwise hit all repetitions of one case).
+declare -A best bp bn ba brss
+cases=()
 for geom in $geoms; do
   list=$styles
   [ "$geom" = fsw ] && list=mca_full
   for np in 1 2; do
-    for style in $list; do
-      best=
-      for r in $(seq "$repeat"); do
-        read -r t p n a rss < <(one_run "$geom" "$style" "$np" "$work/log.$geom.$style.$np.$r")
-        if [ -z "$best" ] || awk -v a="$t" -v b="$best" 'BEGIN{exit !(a < b)}'; then
-          best=$t bp=$p bn=$n ba=$a brss=$rss
-        fi
-      done
-      rate[$geom.$style.$np]=$(awk -v t="$best" -v p="$bp" -v n="$bn" -v a="$ba" 'BEGIN{printf "%.4g", a*n/t/p}')
-      printf "%-4s %-12s np=%d %7d automata %5d steps %8.3f s %10s automaton-steps/s/core  peak %6.1f kB/automaton\n" \
-        "$geom" "$style" "$np" "$ba" "$bn" "$best" "${rate[$geom.$style.$np]}" \
-        "$(awk -v r="$brss" -v a="$ba" 'BEGIN{print r/a}')"
-    done
+    for style in $list; do cases+=("$geom.$style.$np"); done
   done
+done
+for r in $(seq "$repeat"); do
+  for c in "${cases[@]}"; do
+    IFS=. read -r geom style np <<<"$c"
+    read -r t p n a rss < <(one_run "$geom" "$style" "$np" "$work/log.$c.$r")
+    if [ -z "${best[$c]:-}" ] || awk -v a="$t" -v b="${best[$c]}" 'BEGIN{exit !(a < b)}'; then
+      best[$c]=$t bp[$c]=$p bn[$c]=$n ba[$c]=$a brss[$c]=$rss
+    fi
+  done
+done
+for c in "${cases[@]}"; do
+  IFS=. read -r geom style np <<<"$c"
+  rate[$c]=$(awk -v t="${best[$c]}" -v p="${bp[$c]}" -v n="${bn[$c]}" -v a="${ba[$c]}" 'BEGIN{printf "%.4g", a*n/t/p}')
+  printf "%-4s %-12s np=%d %7d automata %5d steps %8.3f s %10s automaton-steps/s/core  peak %6.1f kB/automaton\n" \
+    "$geom" "$style" "$np" "${ba[$c]}" "${bn[$c]}" "${best[$c]}" "${rate[$c]}" \
+    "$(awk -v r="${brss[$c]}" -v a="${ba[$c]}" 'BEGIN{print r/a}')"
 done
 
 ratio() {    # geom np mca-style peer
