@@ -422,3 +422,44 @@ TEST(BondKinetics, bound_never_skips_a_failing_pair)
   EXPECT_GT(failing, 5000);    // both sides of the surface are sampled, most within 1e-9
   EXPECT_GT(near, 15000);
 }
+
+// The staged step applies each pair's trial force in the increment pass and, after the radial
+// return, only the correction F - F_trial of the pairs that the plastic correction or the bond
+// kinetics changed; the virial is tallied the same way. Both must add up to the final pair
+// forces: with no ghost automata (one rank, free edges) the pair virial equals sum_i x_i f_i
+// exactly (in exact arithmetic), checked at steps where automata yield and links debond.
+TEST(StagedStep, virial_of_trial_plus_corrections_is_that_of_the_final_forces)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(hex_block_2d(10, 12, D) + "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
+          repo_dir() + "/tests/data/plastic.mca WELD WELD\nfix p all mca/plasticity\n"
+          "fix bond all mca/bond\nfix nve all nve/sphere\nfix 2d all enforce2d\n"
+          "timestep 1.0e-8\ncompute vir all pressure NULL virial\n"
+          "thermo_style custom step pe c_vir[*] f_p[2] f_bond[6]\nthermo 100\nrun 0");
+  const double area0 = sim.eval("f_bond[6]");
+  // uniaxial compression along y at 2000 1/s, lateral expansion at half the rate
+  const double L[3][3] = {{1000.0, 0, 0}, {0, -2000.0, 0}, {0, 0, 0}};
+  affine_motion(sim, 2, L);
+  int checked = 0;
+  for (int stage = 0; stage < 8; stage++) {
+    sim.cmd("run 100 post no");
+    if (!(sim.eval("f_p[2]") > 0.0)) continue;    // no automaton yields in this step
+    const auto x = sim.gather("x", 3), f = sim.gather("f", 3);
+    double w[3] = {0.0, 0.0, 0.0}, scale = 0.0;    // xx, yy, xy
+    for (size_t i = 0; i < x.size() / 3; i++) {
+      w[0] += x[3 * i] * f[3 * i];
+      w[1] += x[3 * i + 1] * f[3 * i + 1];
+      w[2] += x[3 * i] * f[3 * i + 1];
+      scale += std::fabs(x[3 * i] * f[3 * i]) + std::fabs(x[3 * i + 1] * f[3 * i + 1]);
+    }
+    const double vol = sim.eval("vol");
+    const double got[3] = {sim.eval("c_vir[1]") * vol, sim.eval("c_vir[2]") * vol,
+                           sim.eval("c_vir[4]") * vol};
+    for (int k = 0; k < 3; k++)
+      EXPECT_NEAR(got[k], w[k], 1.0e-12 * scale) << "component " << k << " stage " << stage;
+    checked++;
+  }
+  EXPECT_GE(checked, 3);                              // plastic flow in the checked steps
+  EXPECT_LT(sim.eval("f_bond[6]"), 0.999 * area0);    // and links debonding
+  end_motion(sim);
+}
