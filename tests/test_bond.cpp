@@ -324,16 +324,27 @@ TEST(Bonding, V7_below_sigma_link_min_no_bonding)
   EXPECT_LT(b.ratio, 0.8);
 }
 
+namespace {
+
+// a small block of BOND (type 1) and FRAC (type 2) with fix mca/bond, set up (run 0), for
+// calling FixMCABond::kinetics directly; the fix, or null
+LAMMPS_NS::FixMCABond *kinetics_fix(Sim &sim)
+{
+  sim.cmd(hex_block_2d(4, 4, D) + "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
+          repo_dir() + "/tests/data/plastic.mca BOND FRAC\nfix p all mca/plasticity\n"
+          "fix bond all mca/bond\ntimestep 1.0e-8\nrun 0");
+  return dynamic_cast<LAMMPS_NS::FixMCABond *>(sim.lmp->modify->get_fix_by_id("bond"));
+}
+
+}    // namespace
+
 // eqs. (9)-(12) on one pair, called directly: the W interpolation between its two end
 // points and its clamps, the sigma_link_min threshold, the cap k_link <= 1, the
 // Drucker-Prager switch and the debonding step, and the event counters.
 TEST(BondKinetics, formulas)
 {
   Sim sim(MPI_COMM_SELF);
-  sim.cmd(hex_block_2d(4, 4, D) + "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
-          repo_dir() + "/tests/data/plastic.mca BOND FRAC\nfix p all mca/plasticity\n"
-          "fix bond all mca/bond\ntimestep 1.0e-8\nrun 0");
-  auto *f = dynamic_cast<LAMMPS_NS::FixMCABond *>(sim.lmp->modify->get_fix_by_id("bond"));
+  auto *f = kinetics_fix(sim);
   ASSERT_NE(f, nullptr);
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   // type 1 = BOND (smin 4.5e8, smax 5.5e8, W_min 2.4e6, W_max 1.2e6)
@@ -376,10 +387,7 @@ TEST(BondKinetics, formulas)
 TEST(BondKinetics, bound_never_skips_a_failing_pair)
 {
   Sim sim(MPI_COMM_SELF);
-  sim.cmd(hex_block_2d(4, 4, D) + "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
-          repo_dir() + "/tests/data/plastic.mca BOND FRAC\nfix p all mca/plasticity\n"
-          "fix bond all mca/bond\ntimestep 1.0e-8\nrun 0");
-  auto *f = dynamic_cast<LAMMPS_NS::FixMCABond *>(sim.lmp->modify->get_fix_by_id("bond"));
+  auto *f = kinetics_fix(sim);
   ASSERT_NE(f, nullptr);
   // FRAC: sigma_t 2e8, sigma_c 4e8 (A = 2), eps_max 1e-3
   const double A = 2.0, sc = 4.0e8, de = 1.0e-5;

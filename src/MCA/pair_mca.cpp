@@ -820,13 +820,11 @@ template <int D> inline void PairMCA::contact_law(double *h, double mu_ab)
    setup: forces from the stored state, no increments
 ------------------------------------------------------------------------- */
 
+template <int D>
 static inline void static_kinematics(const double *dx, double r, PairKinematics &kin)
 {
-  const double rinv = 1.0 / r;
-  for (int d = 0; d < 3; d++) {
-    kin.n[d] = dx[d] * rinv;
-    kin.vt[d] = kin.dl[d] = 0.0;
-  }
+  unit_normal<D>(dx, r, kin.n);
+  for (int d = 0; d < 3; d++) kin.vt[d] = kin.dl[d] = 0.0;
   kin.dr = 0.0;
 }
 
@@ -1074,8 +1072,8 @@ template <int D> void PairMCA::increment_pass()
     apply_pair_force<D>(p, kin.n, F, qa, qb);
     count_pair(p, p.h[H_KLINK]);
     if (evflag)
-      ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, F[0], F[1], F[2],
-                   -p.dx[0], -p.dx[1], -p.dx[2]);
+      ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0],
+                   -p.dx[1], -p.dx[2]);
   }
 }
 
@@ -1143,7 +1141,7 @@ template <int D> void PairMCA::force_pass(bool update_state)
     if (update_state)
       increment_pair<D>(p, kin);
     else
-      static_kinematics(p.dx, p.r, kin);
+      static_kinematics<D>(p.dx, p.r, kin);
     double qa, qb;
     contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
     if (update_state && strain_wanted) add_strain<D>(p, kin, qa, qb);
