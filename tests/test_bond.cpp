@@ -471,3 +471,37 @@ TEST(StagedStep, virial_of_trial_plus_corrections_is_that_of_the_final_forces)
   EXPECT_LT(sim.eval("f_bond[6]"), 0.999 * area0);    // and links debonding
   end_motion(sim);
 }
+
+// The store's pair counts and areas (nlink, ncontact, damage) are made on demand from the
+// pairs of the last step, not in the force passes. A bar in tension breaks its links; at each
+// check the counts a compute reads after a run of many unobserved steps must be those of the
+// current records: the same as the recount of the setup of a following `run 0`, which makes
+// them from the final k_link of every pair again. (Counts left from an earlier step, or made
+// before the bond kinetics of the step, differ while links break.)
+TEST(PairCounts, on_demand_counts_are_those_of_the_current_pairs)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(block(2));
+  sim.cmd("compute c all mca/atom nlink ncontact damage\n"
+          "compute cs all reduce sum c_c[1] c_c[2] c_c[3]\n"
+          "thermo_style custom step c_cs[1] c_cs[2] c_cs[3]\nthermo 100000");
+  const double L[3][3] = {{-NU / (1 - NU) * 50.0, 0, 0}, {0, 50.0, 0}, {0, 0, 0}};
+  affine_motion(sim, 2, L);
+  sim.cmd("run 0");
+  const double nlink0 = sim.eval("c_cs[1]");
+  ASSERT_GT(nlink0, 0.0);
+  int changed = 0;
+  double last = nlink0;
+  for (int n = 0; n < 20; n++) {
+    sim.cmd("run 300");
+    const double a[3] = {sim.eval("c_cs[1]"), sim.eval("c_cs[2]"), sim.eval("c_cs[3]")};
+    sim.cmd("run 0");
+    const double b[3] = {sim.eval("c_cs[1]"), sim.eval("c_cs[2]"), sim.eval("c_cs[3]")};
+    for (int k = 0; k < 3; k++) EXPECT_EQ(a[k], b[k]) << "column " << k << " at check " << n;
+    if (a[0] != last) changed++;
+    last = a[0];
+  }
+  // links broke over several checks, so stale counts would have shown
+  EXPECT_GE(changed, 3);
+  EXPECT_LT(last, nlink0);
+}

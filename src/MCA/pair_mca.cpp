@@ -44,7 +44,7 @@ using namespace LAMMPS_NS;
 using namespace MCA_NS;
 
 namespace {
-enum { REV_DTHETA, FWD_THETA, REV_TRIAL, FWD_PLASTIC, REV_STRESS, REV_COUNT };
+enum { REV_DTHETA, FWD_THETA, REV_TRIAL, FWD_PLASTIC, REV_STRESS, REV_COUNT, REV_COUNTS };
 constexpr double SAFE_DT_FRACTION = 0.25;    // warn above this fraction of d/c_p
 constexpr double BIG_SIZE = 1.0e300;
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
@@ -981,20 +981,31 @@ inline void PairMCA::count_pair(const ActivePair &p, double klink)
   counts[b][3] += S0;
 }
 
-// the same when the bond kinetics changed a counted pair's k_link from k0 to k1
-inline void PairMCA::recount_pair(const ActivePair &p, double k0, double k1)
+// the counts of all this step's pairs into the store (reverse-communicated)
+void PairMCA::count_pairs()
 {
-  const int a = p.a, b = p.b;
-  const double dS = cell.face_area(atom->radius[a] + atom->radius[b]) * (k1 - k0);
-  counts[a][2] += dS;
-  counts[b][2] += dS;
-  if ((k0 > 0.0) != (k1 > 0.0)) {
-    const int from = (k0 > 0.0) ? 0 : 1;
-    counts[a][from] -= 1.0;
-    counts[b][from] -= 1.0;
-    counts[a][1 - from] += 1.0;
-    counts[b][1 - from] += 1.0;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++) counts[i][0] = counts[i][1] = counts[i][2] = counts[i][3] = 0.0;
+  for (size_t k = 0; k < nactive; k++) count_pair(active[k], active[k].h[H_KLINK]);
+  if (force->newton_pair) {
+    comm_stage = REV_COUNTS;
+    comm->reverse_comm(this, 4);
   }
+  double **s = fix_store->astore;
+  for (int i = 0; i < nlocal; i++) {
+    s[i][S_NLINK] = counts[i][0];
+    s[i][S_NCONTACT] = counts[i][1];
+    s[i][S_AREA] = counts[i][2];
+    s[i][S_PAIRAREA] = counts[i][3];
+  }
+  ncounted = ncompute;
+}
+
+double **PairMCA::counted_store()
+{
+  if (!fix_store) return nullptr;
+  if (ncounted != ncompute) count_pairs();
+  return fix_store->astore;
 }
 
 /* ----------------------------------------------------------------------
@@ -1032,23 +1043,21 @@ template <int D> inline void PairMCA::tally_pair_energy(const ActivePair &p)
 }
 
 /* ----------------------------------------------------------------------
-   per-automaton sums of a pass that starts them: tensor, counts, strain increments
+   per-automaton sums of a pass that starts them: tensor, strain increments
 ------------------------------------------------------------------------- */
 
 void PairMCA::zero_sums(bool with_strain)
 {
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) {
+  for (int i = 0; i < nall; i++)
     for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
-    counts[i][0] = counts[i][1] = counts[i][2] = counts[i][3] = 0.0;
-  }
   if (with_strain)
     for (int i = 0; i < nall; i++)
       for (int k = 0; k < 6; k++) de[i][k] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
-   staged pass 1 (spec section 3): increments, the trial forces, torques and counts, and
+   staged pass 1 (spec section 3): increments, the trial forces and torques, and
    each automaton's trial tensor (7)
 ------------------------------------------------------------------------- */
 
@@ -1070,7 +1079,6 @@ template <int D> void PairMCA::increment_pass()
     traction_force<D>(p, kin.n, kin.vt, F);
     for (int d = 0; d < 3; d++) trial_vt[k].v[d] = kin.vt[d];
     apply_pair_force<D>(p, kin.n, F, qa, qb);
-    count_pair(p, p.h[H_KLINK]);
     if (evflag)
       ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0],
                    -p.dx[1], -p.dx[2]);
@@ -1126,7 +1134,7 @@ void PairMCA::atom_stage()
 
 /* ----------------------------------------------------------------------
    fused pass 1: increments (real steps), forces, torques, the average stress tensor (7),
-   counts, energy and virial
+   energy and virial
 ------------------------------------------------------------------------- */
 
 template <int D> void PairMCA::force_pass(bool update_state)
@@ -1148,7 +1156,6 @@ template <int D> void PairMCA::force_pass(bool update_state)
     double F[3];
     traction_force<D>(p, kin.n, kin.vt, F);
     apply_pair_force<D>(p, kin.n, F, qa, qb);
-    count_pair(p, p.h[H_KLINK]);
     if (eflag_either) tally_pair_energy<D>(p);
     // virial: force on a, x_a - x_b
     if (evflag)
@@ -1159,7 +1166,7 @@ template <int D> void PairMCA::force_pass(bool update_state)
 
 /* ----------------------------------------------------------------------
    staged pass 2: the plastic correction (8) and the bond kinetics (9)-(12) of each pair;
-   where they changed the pair, the force correction F - F_trial and the counts' change
+   where they changed the pair, the force correction F - F_trial
    (spec section 3, step 4); energy from the final state
 ------------------------------------------------------------------------- */
 
@@ -1192,7 +1199,6 @@ template <int D> void PairMCA::correction_pass()
       if (k1 != k0) {
         if (!changed) remake_trial();
         set_link<D>(p, k1);
-        recount_pair(p, k0, k1);
       }
     }
     if (changed) {
@@ -1209,16 +1215,18 @@ template <int D> void PairMCA::correction_pass()
 }
 
 /* ----------------------------------------------------------------------
-   per automaton: tensor (7) with the 2D plane-strain sigma_zz, counts, energy
+   per automaton: tensor (7) with the 2D plane-strain sigma_zz, energy (the initial linked
+   area at the first step)
 ------------------------------------------------------------------------- */
 
 void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
 {
+  ncompute++;
   // in the staged step de was completed (reverse-communicated) before the return
   rev_de = strain_wanted && !staged;
   if (force->newton_pair) {
     comm_stage = REV_STRESS;
-    comm->reverse_comm(this, rev_de ? 16 : 10);
+    comm->reverse_comm(this, rev_de ? 12 : 6);
   }
   double **s = fix_store->astore;
   int *type = atom->type;
@@ -1234,17 +1242,16 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
     for (int k = 0; k < 6; k++) si[k] = stress[i][k];
     if (!finite_state(si, theta[i], atom->x[i])) non_finite(i);
     if (strain_wanted && update_state) s[i][S_EPSEQ] += equivalent_strain(de[i]);
-    s[i][S_NLINK] = counts[i][0];
-    s[i][S_NCONTACT] = counts[i][1];
-    s[i][S_AREA] = counts[i][2];
-    s[i][S_PAIRAREA] = counts[i][3];
-    if (first_links) s[i][S_AREA0] = counts[i][2];
     if (eflag_either) {
       // volumetric (mean-stress) energy of the automaton, Omega (K - 2G/3) theta^2 / 2
       const double e = 0.5 * cell_volume(i) * lam[type[i]] * theta[i] * theta[i];
       if (eflag_global) eng_vdwl += e;
       if (eflag_atom) eatom[i] += e;
     }
+  }
+  if (first_links) {
+    count_pairs();
+    for (int i = 0; i < atom->nlocal; i++) s[i][S_AREA0] = s[i][S_AREA];
   }
 }
 
@@ -1333,13 +1340,14 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = dtheta[i];
     } else if (comm_stage == REV_STRESS) {
       for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
-      for (int k = 0; k < 4; k++) buf[m++] = counts[i][k];
       if (rev_de)
         for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
     } else if (comm_stage == REV_TRIAL) {
       for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
       if (strain_wanted)
         for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
+    } else if (comm_stage == REV_COUNTS) {
+      for (int k = 0; k < 4; k++) buf[m++] = counts[i][k];
     } else {
       buf[m++] = counts[i][0];
     }
@@ -1356,13 +1364,14 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
       dtheta[i] += buf[m++];
     } else if (comm_stage == REV_STRESS) {
       for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
-      for (int c = 0; c < 4; c++) counts[i][c] += buf[m++];
       if (rev_de)
         for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
     } else if (comm_stage == REV_TRIAL) {
       for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
       if (strain_wanted)
         for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
+    } else if (comm_stage == REV_COUNTS) {
+      for (int c = 0; c < 4; c++) counts[i][c] += buf[m++];
     } else {
       counts[i][0] += buf[m++];
     }

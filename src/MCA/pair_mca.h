@@ -47,7 +47,7 @@ class PairMCA : public Pair {
     S_WPL,          // plastic work per volume (J/m^3)
     S_DW,           // plastic work increment of this step (J/m^3)
     S_AREA0,        // initial linked area (m^2)
-    S_NLINK,        // linked pairs
+    S_NLINK,        // linked pairs (this and S_NCONTACT, S_AREA, S_PAIRAREA: counted_store())
     S_NCONTACT,     // contact (unlinked) pairs
     S_AREA,         // linked area now (m^2)
     S_DTHETA,       // volumetric strain increment of this step
@@ -88,6 +88,10 @@ class PairMCA : public Pair {
   }
   // the strain-increment tensor (eps_eq) is accumulated only while something uses it
   void request_strain() { strain_wanted = 1; }
+  // The store's pair counts and areas (S_NLINK, S_NCONTACT, S_AREA, S_PAIRAREA) are made on
+  // demand from the last step's pairs, not in the force passes: the store, with them current.
+  // Collective (reverse communication): call on every rank.
+  double **counted_store();
 
  protected:
   // settings
@@ -132,7 +136,9 @@ class PairMCA : public Pair {
   double *dwv;        // plastic work increment of this step (fix mca/bond)
   double *tseq;       // von Mises stress of tens (fix mca/bond)
   int comm_stage;
-  int rev_de;    // 1 if the final reverse communication carries de
+  bigint ncompute = 0;     // compute() calls
+  bigint ncounted = -1;    // the call whose pairs the store's counts are of
+  int rev_de;              // 1 if the final reverse communication carries de
 
   // pairs with a record, found by pass 0 and used by pass 1 (canonical orientation)
   struct ActivePair {
@@ -198,7 +204,7 @@ class PairMCA : public Pair {
   void apply_pair_force(const ActivePair &p, const double *n, const double *F, double qa,
                         double qb);
   void count_pair(const ActivePair &p, double klink);
-  void recount_pair(const ActivePair &p, double k0, double k1);
+  void count_pairs();
   template <int D> void tally_pair_energy(const ActivePair &p);
   double bond_kinetics(const ActivePair &p, int count) const;
   template <int D> void set_link(const ActivePair &p, double k1);
