@@ -153,3 +153,44 @@ TEST(Tangential, rigid_rotation_loads_no_shear)
   ASSERT_GT(seq_shear, 1.0e5);
   EXPECT_LT(seq_rigid, 1.0e-6 * seq_shear);
 }
+
+// Without plasticity and bonds the average stress tensor (7) is made on demand from the last
+// step's pairs (their records, normals, arms and the contact-point velocities of the pairs
+// with a contact part, for the viscous traction). It must be the tensor of the forces the
+// step applied: sum_i Omega_i sigma^i = sum_pairs (x_b - x_a) (x) F_a = -W, W the pair virial
+// tallied in the force pass (one rank, free edges: no ghosts). A sliding, pressed interface
+// with viscous friction (eta 2e7 Pa s/m: 1 MPa at the 0.05 m/s slide, of the order of the
+// contact stress) is checked after runs of unobserved steps.
+TEST(OnDemandStress, tensor_sum_is_minus_the_pair_virial)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd("units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
+          "comm_modify vel yes\nlattice sq " + num(D) + "\nregion box block 0 10 -0.5 7.5 -0.5 0.5\n"
+          "create_box 2 box\ncreate_atoms 1 box\nset type 1 diameter " + num(D) + "\n"
+          "region rtop block INF INF " + num(4.5 * D) + " INF INF INF units box\n"
+          "region rbot block INF INF INF " + num(0.5 * D) + " INF INF units box\n"
+          "group top region rtop\ngroup bot region rbot\nset group top type 2\n"
+          "group mob subtract all bot top\n"
+          "pair_style mca packing square\npair_coeff * * " + repo_dir() +
+          "/tests/data/elastic.mca NU33 VISC\ntimestep 1.0e-8\n"
+          "fix 1 mob nve/sphere\nfix 1t top nve\nfix 2 all enforce2d\n"
+          "fix 6 bot setforce 0.0 0.0 0.0\n"
+          "velocity top set 0.05 -0.02 NULL units box\nfix 7 top setforce 0.0 0.0 0.0\n"
+          "compute s all mca/atom sxx syy ncontact\ncompute ss all reduce sum c_s[1] c_s[2] c_s[3]\n"
+          "compute vir all pressure NULL virial\n"
+          "thermo_style custom step pe c_vir[*] c_ss[*]\nthermo 100000\nrun 0");
+  const double omega = D * D * D;    // square cell, thickness d
+  int checked = 0;
+  for (int stage = 0; stage < 6; stage++) {
+    sim.cmd("run 150 post no");
+    const double vol = sim.eval("vol");
+    const double w[2] = {sim.eval("c_vir[1]") * vol, sim.eval("c_vir[2]") * vol};
+    const double t[2] = {sim.eval("c_ss[1]") * omega, sim.eval("c_ss[2]") * omega};
+    const double scale = std::fabs(w[0]) + std::fabs(w[1]);
+    ASSERT_GT(scale, 0.0);
+    for (int k = 0; k < 2; k++)
+      EXPECT_NEAR(t[k], -w[k], 1.0e-12 * scale) << "component " << k << " stage " << stage;
+    if (sim.eval("c_ss[3]") > 0.0) checked++;    // contacts in this step
+  }
+  EXPECT_GE(checked, 3);
+}

@@ -134,7 +134,7 @@ void ComputeMCAAtom::compute_peratom()
       array_atom = array;
     }
   }
-  if (pair) pair->counted_store();    // nlink, ncontact, damage: made on demand, collective
+  if (pair) pair->current_store();    // nlink, ncontact, damage: made on demand, collective
   const int *mask = atom->mask;
   const int ncol = static_cast<int>(columns.size());
   for (int i = 0; i < atom->nlocal; i++) {

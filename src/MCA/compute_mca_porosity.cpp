@@ -192,7 +192,7 @@ void ComputeMCAPorosity::compute_vector()
   double nvoid, ntotal;
   sample(nvoid, ntotal);
 
-  double **s = pair->counted_store();
+  double **s = pair->current_store();
   double **x = atom->x;
   int *mask = atom->mask;
   double mine[5] = {nvoid, ntotal, 0.0, 0.0, 0.0}, all[5];

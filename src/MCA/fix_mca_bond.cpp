@@ -122,7 +122,7 @@ double FixMCABond::compute_vector(int n)
   if (n == 1) return formed_step;
   if (n == 2) return broken_total;
   if (n == 3) return formed_total;
-  double **s = pair ? pair->counted_store() : nullptr;
+  double **s = pair ? pair->current_store() : nullptr;
   double mine = 0.0, all = 0.0;
   if (s)
     for (int i = 0; i < atom->nlocal; i++)

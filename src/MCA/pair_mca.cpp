@@ -86,9 +86,11 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   tens = nullptr;
   depsv = dwv = tseq = nullptr;
   rev_de = 0;
+  rev_stress = 1;
   fix_plastic = nullptr;
   fix_bond = nullptr;
   comm_stage = REV_DTHETA;
+  fwd_theta = 0;
 
   fix_history = nullptr;
   fix_store = nullptr;
@@ -742,14 +744,14 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
     comm_stage = REV_DTHETA;
     comm->reverse_comm(this, 1);
   }
-  double **s = fix_store->astore;
-  for (int i = 0; i < atom->nlocal; i++) {
-    s[i][S_DTHETA] = dtheta[i];
-    s[i][S_THETA] += dtheta[i];
-    theta[i] = s[i][S_THETA];
+  // theta, updated in the store by finish_atoms, is needed before only for the energy
+  fwd_theta = eflag_either;
+  if (fwd_theta) {
+    double **s = fix_store->astore;
+    for (int i = 0; i < atom->nlocal; i++) theta[i] = s[i][S_THETA] + dtheta[i];
   }
   comm_stage = FWD_THETA;
-  comm->forward_comm(this, 2);
+  comm->forward_comm(this, fwd_theta ? 2 : 1);
 }
 
 /* ----------------------------------------------------------------------
@@ -936,7 +938,7 @@ template <int D> inline void PairMCA::set_link(const ActivePair &p, double k1)
    trial force, then the correction F - F_trial of the pairs its stages changed.
 ------------------------------------------------------------------------- */
 
-template <int D>
+template <int D, bool TENSOR>
 inline void PairMCA::apply_pair_force(const ActivePair &p, const double *n, const double *F,
                                       double qa, double qb)
 {
@@ -960,8 +962,10 @@ inline void PairMCA::apply_pair_force(const ActivePair &p, const double *n, cons
     else
       torque[b][2] += qb * nxF[2];
   }
-  add_face_tensor<D>(stress[a], qa * invvol[a], n, F);
-  add_face_tensor<D>(stress[b], qb * invvol[b], n, F);
+  if (TENSOR) {
+    add_face_tensor<D>(stress[a], qa * invvol[a], n, F);
+    add_face_tensor<D>(stress[b], qb * invvol[b], n, F);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -1001,11 +1005,52 @@ void PairMCA::count_pairs()
   ncounted = ncompute;
 }
 
-double **PairMCA::counted_store()
+double **PairMCA::current_store()
 {
   if (!fix_store) return nullptr;
   if (ncounted != ncompute) count_pairs();
+  if (nstressed != ncompute) {
+    if (domain->dimension == 2)
+      stress_from_pairs<2>();
+    else
+      stress_from_pairs<3>();
+  }
   return fix_store->astore;
+}
+
+// eq. (7) from the last step's pairs: their records, normals, arms and (contact parts) the
+// contact-point velocities; the same forces the fused pass applied
+template <int D> void PairMCA::stress_from_pairs()
+{
+  const int nlocal = atom->nlocal;
+  double *radius = atom->radius;
+  zero_sums(true, false);
+  const double zero[3] = {0.0, 0.0, 0.0};
+  for (size_t k = 0; k < nactive; k++) {
+    const ActivePair &p = active[k];
+    double n[3], qa, qb, F[3];
+    unit_normal<D>(p.dx, p.r, n);
+    contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
+    traction_force<D>(p, n, p.h[H_KLINK] < 1.0 ? trial_vt[k].v : zero, F);
+    add_face_tensor<D>(stress[p.a], qa * invvol[p.a], n, F);
+    add_face_tensor<D>(stress[p.b], qb * invvol[p.b], n, F);
+  }
+  if (force->newton_pair) {
+    rev_de = 0;
+    rev_stress = 1;
+    comm_stage = REV_STRESS;
+    comm->reverse_comm(this, 6);
+  }
+  double **s = fix_store->astore;
+  for (int i = 0; i < nlocal; i++) {
+    double *si = &s[i][S_SIGMA];
+    if (D == 2) {    // sigma_zz is state, not a sum over faces
+      stress[i][2] = si[2];
+      stress[i][4] = stress[i][5] = 0.0;
+    }
+    for (int c = 0; c < 6; c++) si[c] = stress[i][c];
+  }
+  nstressed = ncompute;
 }
 
 /* ----------------------------------------------------------------------
@@ -1046,11 +1091,12 @@ template <int D> inline void PairMCA::tally_pair_energy(const ActivePair &p)
    per-automaton sums of a pass that starts them: tensor, strain increments
 ------------------------------------------------------------------------- */
 
-void PairMCA::zero_sums(bool with_strain)
+void PairMCA::zero_sums(bool with_tensor, bool with_strain)
 {
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++)
-    for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
+  if (with_tensor)
+    for (int i = 0; i < nall; i++)
+      for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
   if (with_strain)
     for (int i = 0; i < nall; i++)
       for (int k = 0; k < 6; k++) de[i][k] = 0.0;
@@ -1064,7 +1110,7 @@ void PairMCA::zero_sums(bool with_strain)
 template <int D> void PairMCA::increment_pass()
 {
   double *radius = atom->radius;
-  zero_sums(strain_wanted);
+  zero_sums(true, strain_wanted);
   if (trial_vt.size() < nactive) trial_vt.resize(active.size());
   PairKinematics kin;
 
@@ -1140,7 +1186,8 @@ void PairMCA::atom_stage()
 template <int D> void PairMCA::force_pass(bool update_state)
 {
   double *radius = atom->radius;
-  zero_sums(update_state && strain_wanted);
+  zero_sums(false, update_state && strain_wanted);
+  if (trial_vt.size() < nactive) trial_vt.resize(active.size());
   PairKinematics kin;
 
   const size_t np = nactive;
@@ -1155,7 +1202,9 @@ template <int D> void PairMCA::force_pass(bool update_state)
     if (update_state && strain_wanted) add_strain<D>(p, kin, qa, qb);
     double F[3];
     traction_force<D>(p, kin.n, kin.vt, F);
-    apply_pair_force<D>(p, kin.n, F, qa, qb);
+    if (p.h[H_KLINK] < 1.0)
+      for (int d = 0; d < 3; d++) trial_vt[k].v[d] = kin.vt[d];
+    apply_pair_force<D, false>(p, kin.n, F, qa, qb);
     if (eflag_either) tally_pair_energy<D>(p);
     // virial: force on a, x_a - x_b
     if (evflag)
@@ -1222,33 +1271,40 @@ template <int D> void PairMCA::correction_pass()
 void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
 {
   ncompute++;
-  // in the staged step de was completed (reverse-communicated) before the return
+  // in the staged step de was completed (reverse-communicated) before the return; the
+  // fused step makes no tensor (current_store makes it on demand)
   rev_de = strain_wanted && !staged;
-  if (force->newton_pair) {
+  rev_stress = staged;
+  if (force->newton_pair && (rev_de || rev_stress)) {
     comm_stage = REV_STRESS;
-    comm->reverse_comm(this, rev_de ? 12 : 6);
+    comm->reverse_comm(this, 6 * (rev_de + rev_stress));
   }
   double **s = fix_store->astore;
   int *type = atom->type;
   const int twod = (domain->dimension == 2);
   for (int i = 0; i < atom->nlocal; i++) {
     double *si = &s[i][S_SIGMA];
-    if (twod) {
-      // d sigma_zz = (K - 2G/3)(de_xx + de_yy) (staged: done, and returned, in atom_stage)
-      if (update_state && !staged) si[2] += lam[type[i]] * dtheta[i];
-      stress[i][2] = si[2];
-      stress[i][4] = stress[i][5] = 0.0;
+    // d sigma_zz = (K - 2G/3)(de_xx + de_yy) (staged: done, and returned, in atom_stage)
+    if (twod && update_state && !staged) si[2] += lam[type[i]] * dtheta[i];
+    if (staged) {
+      if (twod) {
+        stress[i][2] = si[2];
+        stress[i][4] = stress[i][5] = 0.0;
+      }
+      for (int k = 0; k < 6; k++) si[k] = stress[i][k];
     }
-    for (int k = 0; k < 6; k++) si[k] = stress[i][k];
-    if (!finite_state(si, theta[i], atom->x[i])) non_finite(i);
+    s[i][S_THETA] += dtheta[i];    // zero in setup
+    if (!finite_state(s[i][S_THETA], atom->x[i], atom->f[i], atom->torque[i])) non_finite(i);
     if (strain_wanted && update_state) s[i][S_EPSEQ] += equivalent_strain(de[i]);
     if (eflag_either) {
       // volumetric (mean-stress) energy of the automaton, Omega (K - 2G/3) theta^2 / 2
-      const double e = 0.5 * cell_volume(i) * lam[type[i]] * theta[i] * theta[i];
+      const double th = s[i][S_THETA];
+      const double e = 0.5 * cell_volume(i) * lam[type[i]] * th * th;
       if (eflag_global) eng_vdwl += e;
       if (eflag_atom) eatom[i] += e;
     }
   }
+  if (staged) nstressed = ncompute;
   if (first_links) {
     count_pairs();
     for (int i = 0; i < atom->nlocal; i++) s[i][S_AREA0] = s[i][S_AREA];
@@ -1258,13 +1314,14 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
 /* ---------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
-   a non-finite position, stress or volumetric strain ends the run at once, naming the
-   automaton and the step (a NaN would otherwise spread through the pairs silently)
+   a non-finite position, pair force or torque, or volumetric strain ends the run at once,
+   naming the automaton and the step (a NaN would otherwise spread through the pairs
+   silently)
 ------------------------------------------------------------------------- */
 
 void PairMCA::non_finite(int i)
 {
-  // a NaN spreads from its source to the neighbours' stresses within the step: name the
+  // a NaN spreads from its source to the neighbours' forces within the step: name the
   // source (a local automaton with a non-finite position, velocity or spin) when there is one
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   for (int k = 0; k < atom->nlocal; k++)
@@ -1273,15 +1330,15 @@ void PairMCA::non_finite(int i)
       i = k;
       break;
     }
-  const double *si = stress[i];    // this step's tensor
-  const double *xi = atom->x[i];
+  const double *xi = atom->x[i], *fi = atom->f[i], *ti = atom->torque[i];
   error->one(FLERR,
              "Pair style mca: automaton {} has a non-finite state at step {}: x = ({}, {}, {}) m, "
-             "v = ({}, {}, {}) m/s, omega = ({}, {}, {}) 1/s, stress = ({}, {}, {}, {}, {}, {}) "
-             "Pa, theta = {} (unstable time step, or a velocity or force set to nan/inf?)",
+             "v = ({}, {}, {}) m/s, omega = ({}, {}, {}) 1/s, pair force = ({}, {}, {}) N, "
+             "torque = ({}, {}, {}) N m, theta = {} (unstable time step, or a velocity or force "
+             "set to nan/inf?)",
              atom->tag[i], update->ntimestep, xi[0], xi[1], xi[2], v[i][0], v[i][1], v[i][2],
-             omega[i][0], omega[i][1], omega[i][2], si[0], si[1], si[2], si[3], si[4], si[5],
-             theta[i]);
+             omega[i][0], omega[i][1], omega[i][2], fi[0], fi[1], fi[2], ti[0], ti[1], ti[2],
+             fix_store->astore[i][S_THETA]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1304,7 +1361,7 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
   } else {
     for (int k = 0; k < n; k++) {
       buf[m++] = dtheta[list_[k]];
-      buf[m++] = theta[list_[k]];
+      if (fwd_theta) buf[m++] = theta[list_[k]];
     }
   }
   return m;
@@ -1327,7 +1384,7 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
   } else {
     for (int i = first; i < first + n; i++) {
       dtheta[i] = buf[m++];
-      theta[i] = buf[m++];
+      if (fwd_theta) theta[i] = buf[m++];
     }
   }
 }
@@ -1339,7 +1396,8 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
     if (comm_stage == REV_DTHETA) {
       buf[m++] = dtheta[i];
     } else if (comm_stage == REV_STRESS) {
-      for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
+      if (rev_stress)
+        for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
       if (rev_de)
         for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
     } else if (comm_stage == REV_TRIAL) {
@@ -1363,7 +1421,8 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
     if (comm_stage == REV_DTHETA) {
       dtheta[i] += buf[m++];
     } else if (comm_stage == REV_STRESS) {
-      for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
+      if (rev_stress)
+        for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
       if (rev_de)
         for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
     } else if (comm_stage == REV_TRIAL) {

@@ -40,18 +40,19 @@ class PairMCA : public Pair {
   template <int D> static constexpr int h_tauc() { return H_TAUL + (D == 2 ? 1 : 3); }
   template <int D> static constexpr int nhistory() { return H_TAUL + 2 * (D == 2 ? 1 : 3); }
   // per-automaton store (fix STORE/ATOM, migrates and restarts)
+  // (16 values, two cache lines: the first holds what every step writes, the second the
+  // plastic state, the fixed initial area and the counts made on demand)
   enum Store {
     S_SIGMA = 0,    // 6: average stress tensor xx yy zz xy xz yz (Pa); 2D: zz is state
-    S_EPSEQ = 6,    // accumulated equivalent strain
+    S_THETA = 6,    // accumulated volumetric strain (mean-stress energy)
+    S_EPSEQ,        // accumulated equivalent strain
     S_EPL,          // equivalent plastic strain (fix mca/plasticity)
-    S_WPL,          // plastic work per volume (J/m^3)
     S_DW,           // plastic work increment of this step (J/m^3)
+    S_WPL,          // plastic work per volume (J/m^3)
     S_AREA0,        // initial linked area (m^2)
-    S_NLINK,        // linked pairs (this and S_NCONTACT, S_AREA, S_PAIRAREA: counted_store())
+    S_NLINK,        // linked pairs (this and S_NCONTACT, S_AREA, S_PAIRAREA: current_store())
     S_NCONTACT,     // contact (unlinked) pairs
     S_AREA,         // linked area now (m^2)
-    S_DTHETA,       // volumetric strain increment of this step
-    S_THETA,        // accumulated volumetric strain (mean-stress energy)
     S_PAIRAREA,     // area of all pairs now, linked and contact (m^2)
     NSTORE
   };
@@ -88,10 +89,11 @@ class PairMCA : public Pair {
   }
   // the strain-increment tensor (eps_eq) is accumulated only while something uses it
   void request_strain() { strain_wanted = 1; }
-  // The store's pair counts and areas (S_NLINK, S_NCONTACT, S_AREA, S_PAIRAREA) are made on
-  // demand from the last step's pairs, not in the force passes: the store, with them current.
-  // Collective (reverse communication): call on every rank.
-  double **counted_store();
+  // The store's pair counts and areas (S_NLINK, S_NCONTACT, S_AREA, S_PAIRAREA), and without
+  // plasticity and bonds the average stress tensor (S_SIGMA; 2D: not the state sigma_zz), are
+  // made on demand from the last step's pairs, not in the force passes: the store, with them
+  // current. Collective (reverse communication): call on every rank.
+  double **current_store();
 
  protected:
   // settings
@@ -127,7 +129,8 @@ class PairMCA : public Pair {
   double **stress;    // average stress tensor (6) accumulated from the pairs
   double **counts;    // linked pairs, contact pairs, linked area, all pairs area
   double *dtheta;     // volumetric strain increment (forward-communicated)
-  double *theta;      // accumulated volumetric strain (forward-communicated)
+  double *theta;      // accumulated volumetric strain at the end of the step (energy steps
+                      // only: the pair energy; forward-communicated)
   double *invvol;     // 1 / Omega of each automaton
   double *Mfac;       // plastic correction factor sigma_pl / sigma_eq (1 = elastic)
   double *smean;      // trial mean stress of each automaton (plastic correction)
@@ -136,9 +139,12 @@ class PairMCA : public Pair {
   double *dwv;        // plastic work increment of this step (fix mca/bond)
   double *tseq;       // von Mises stress of tens (fix mca/bond)
   int comm_stage;
-  bigint ncompute = 0;     // compute() calls
-  bigint ncounted = -1;    // the call whose pairs the store's counts are of
-  int rev_de;              // 1 if the final reverse communication carries de
+  int fwd_theta;            // 1 if FWD_THETA carries theta too (energy steps)
+  bigint ncompute = 0;      // compute() calls
+  bigint ncounted = -1;     // the call whose pairs the store's counts are of
+  bigint nstressed = -1;    // the same for the store's stress tensor
+  int rev_stress;           // 1 if REV_STRESS carries the stress tensor
+  int rev_de;               // 1 if the final reverse communication carries de
 
   // pairs with a record, found by pass 0 and used by pass 1 (canonical orientation)
   struct ActivePair {
@@ -152,7 +158,9 @@ class PairMCA : public Pair {
   std::vector<ActivePair> active;    // the first nactive entries are this step's pairs
   size_t nactive = 0;
   // staged step: each pair's contact-point tangential velocity from the increments (the
-  // correction pass remakes the trial force of the pairs it changes from it)
+  // correction pass remakes the trial force of the pairs it changes from it); fused step:
+  // the same for the pairs with a contact part (their viscous traction, for the on-demand
+  // stress tensor)
   struct TrialVelocity {
     double v[3];
   };
@@ -171,14 +179,15 @@ class PairMCA : public Pair {
   void atom_stage();
   template <int D> void force_pass(bool update_state);
   template <int D> void correction_pass();
-  void zero_sums(bool with_strain);
+  void zero_sums(bool with_tensor, bool with_strain);
   void finish_atoms(bool update_state, bool first_links, bool staged);
-  // one sum: NaN or inf in any term makes it non-finite (an overflow of huge finite values is
+  // one sum of the automaton's volumetric strain, position and this step's pair force and
+  // torque: NaN or inf in any term makes it non-finite (an overflow of huge finite values is
   // reported too, and is as fatal)
-  static bool finite_state(const double *sigma, double th, const double *xi)
+  static bool finite_state(double th, const double *xi, const double *fi, const double *ti)
   {
-    return std::isfinite(sigma[0] + sigma[1] + sigma[2] + sigma[3] + sigma[4] + sigma[5] + th +
-                         xi[0] + xi[1] + xi[2]);
+    return std::isfinite(th + xi[0] + xi[1] + xi[2] + fi[0] + fi[1] + fi[2] + ti[0] + ti[1] +
+                         ti[2]);
   }
   void non_finite(int i);
   void warn_data_file_drops_links();
@@ -200,11 +209,12 @@ class PairMCA : public Pair {
   template <int D>
   void add_strain(const ActivePair &p, const MCA_NS::PairKinematics &kin, double qa, double qb);
   template <int D> void plastic_correction(const ActivePair &p);
-  template <int D>
+  template <int D, bool TENSOR = true>
   void apply_pair_force(const ActivePair &p, const double *n, const double *F, double qa,
                         double qb);
   void count_pair(const ActivePair &p, double klink);
   void count_pairs();
+  template <int D> void stress_from_pairs();
   template <int D> void tally_pair_energy(const ActivePair &p);
   double bond_kinetics(const ActivePair &p, int count) const;
   template <int D> void set_link(const ActivePair &p, double k1);
