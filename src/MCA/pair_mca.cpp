@@ -6,14 +6,16 @@
              separation), pair kinematics, each automaton's strain-increment
              tensor (reverse comm), d theta (forward comm)
      pass 1  force_pass(): elastic increments (5)-(6) with B = (K - 2G/3) d theta,
-             contact law, forces, torques, average stress tensor (7) (reverse comm)
-     finish_atoms(): 2D plane-strain sigma_zz, per-automaton store, energy
+             contact law, forces, torques
+     finish_atoms(): 2D plane-strain sigma_zz, theta, per-automaton store, energy
    With fix mca/plasticity or fix mca/bond pass 1 is staged:
      increment_pass(): increments, trial forces and torques, the trial tensor (7)
              (reverse comm)
      atom_stage(): radial return (8) by the fix, M and sigma_mean to ghosts
      correction_pass(): plastic correction and bond kinetics of each pair; the force
-             correction of the pairs they changed
+             correction of the pairs they changed; the final tensor (reverse comm)
+   What only output reads is made on demand by current_store() from the last step's
+   pairs: the pair counts and areas, and in the fused step the tensor (7).
 ------------------------------------------------------------------------- */
 
 #include "pair_mca.h"
