@@ -46,7 +46,7 @@ using namespace LAMMPS_NS;
 using namespace MCA_NS;
 
 namespace {
-enum { REV_DTHETA, FWD_THETA, REV_TRIAL, FWD_PLASTIC, REV_STRESS, REV_COUNT, REV_COUNTS };
+enum { REV_DTHETA, FWD_THETA, REV_TRIAL, FWD_PLASTIC, REV_STRESS, REV_COUNTS };
 constexpr double SAFE_DT_FRACTION = 0.25;    // warn above this fraction of d/c_p
 constexpr double BIG_SIZE = 1.0e300;
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
@@ -495,7 +495,7 @@ void PairMCA::detect_packing()
   double *radius = atom->radius;
   int *type = atom->type;
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) counts[i][0] = 0.0;
+  for (int i = 0; i < nall; i++) counts[i][0] = counts[i][1] = counts[i][2] = counts[i][3] = 0.0;
 
   const double tol2 = (1.0 + link_tol) * (1.0 + link_tol);
   for (int ii = 0; ii < list->inum; ii++) {
@@ -512,8 +512,8 @@ void PairMCA::detect_packing()
     }
   }
   if (force->newton_pair) {
-    comm_stage = REV_COUNT;
-    comm->reverse_comm(this, 1);
+    comm_stage = REV_COUNTS;
+    comm->reverse_comm(this, 4);
   }
   int cmax = 0;
   for (int i = 0; i < atom->nlocal; i++) cmax = MAX(cmax, static_cast<int>(counts[i][0]));
@@ -935,6 +935,32 @@ template <int D> inline void PairMCA::set_link(const ActivePair &p, double k1)
 }
 
 /* ----------------------------------------------------------------------
+   a pair's force on a from its record as it stands, with the contact-point velocity vt of
+   the step (for a contact part's viscous traction): normal, arms and force
+------------------------------------------------------------------------- */
+
+template <int D>
+inline void PairMCA::record_force(const ActivePair &p, const double *vt, double *n, double &qa,
+                                  double &qb, double *F) const
+{
+  unit_normal<D>(p.dx, p.r, n);
+  contact_arms(p.h, atom->radius[p.a], atom->radius[p.b], p.r, qa, qb);
+  traction_force<D>(p, n, vt, F);
+}
+
+// the summed tensor (7) of owned automaton i into the store; in 2D sigma_zz is state
+inline void PairMCA::store_tensor(int i, bool twod)
+{
+  double *si = &fix_store->astore[i][S_SIGMA];
+  double *st = stress[i];
+  if (twod) {
+    st[2] = si[2];
+    st[4] = st[5] = 0.0;
+  }
+  for (int k = 0; k < 6; k++) si[k] = st[k];
+}
+
+/* ----------------------------------------------------------------------
    forces and torques of one pair (F on a, -F on b, torques q n x F; 2D: z only) and its
    face's share of both automata's tensors (7). Linear in F: the staged step applies the
    trial force, then the correction F - F_trial of the pairs its stages changed.
@@ -1025,15 +1051,12 @@ double **PairMCA::current_store()
 template <int D> void PairMCA::stress_from_pairs()
 {
   const int nlocal = atom->nlocal;
-  double *radius = atom->radius;
   zero_sums(true, false);
   const double zero[3] = {0.0, 0.0, 0.0};
   for (size_t k = 0; k < nactive; k++) {
     const ActivePair &p = active[k];
     double n[3], qa, qb, F[3];
-    unit_normal<D>(p.dx, p.r, n);
-    contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
-    traction_force<D>(p, n, p.h[H_KLINK] < 1.0 ? trial_vt[k].v : zero, F);
+    record_force<D>(p, p.h[H_KLINK] < 1.0 ? trial_vt[k].v : zero, n, qa, qb, F);
     add_face_tensor<D>(stress[p.a], qa * invvol[p.a], n, F);
     add_face_tensor<D>(stress[p.b], qb * invvol[p.b], n, F);
   }
@@ -1043,15 +1066,7 @@ template <int D> void PairMCA::stress_from_pairs()
     comm_stage = REV_STRESS;
     comm->reverse_comm(this, 6);
   }
-  double **s = fix_store->astore;
-  for (int i = 0; i < nlocal; i++) {
-    double *si = &s[i][S_SIGMA];
-    if (D == 2) {    // sigma_zz is state, not a sum over faces
-      stress[i][2] = si[2];
-      stress[i][4] = stress[i][5] = 0.0;
-    }
-    for (int c = 0; c < 6; c++) si[c] = stress[i][c];
-  }
+  for (int i = 0; i < nlocal; i++) store_tensor(i, D == 2);
   nstressed = ncompute;
 }
 
@@ -1223,7 +1238,6 @@ template <int D> void PairMCA::force_pass(bool update_state)
 
 template <int D> void PairMCA::correction_pass()
 {
-  double *radius = atom->radius;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
@@ -1236,9 +1250,7 @@ template <int D> void PairMCA::correction_pass()
     double n[3], qa, qb, Ft[3];
     bool changed = false;
     auto remake_trial = [&]() {
-      unit_normal<D>(p.dx, p.r, n);
-      contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
-      traction_force<D>(p, n, vt, Ft);
+      record_force<D>(p, vt, n, qa, qb, Ft);
       changed = true;
     };
     if (Mfac[p.a] != 1.0 || Mfac[p.b] != 1.0) {
@@ -1288,13 +1300,7 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
     double *si = &s[i][S_SIGMA];
     // d sigma_zz = (K - 2G/3)(de_xx + de_yy) (staged: done, and returned, in atom_stage)
     if (twod && update_state && !staged) si[2] += lam[type[i]] * dtheta[i];
-    if (staged) {
-      if (twod) {
-        stress[i][2] = si[2];
-        stress[i][4] = stress[i][5] = 0.0;
-      }
-      for (int k = 0; k < 6; k++) si[k] = stress[i][k];
-    }
+    if (staged) store_tensor(i, twod);
     s[i][S_THETA] += dtheta[i];    // zero in setup
     if (!finite_state(s[i][S_THETA], atom->x[i], atom->f[i], atom->torque[i])) non_finite(i);
     if (strain_wanted && update_state) s[i][S_EPSEQ] += equivalent_strain(de[i]);
@@ -1406,10 +1412,8 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
       for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
       if (strain_wanted)
         for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
-    } else if (comm_stage == REV_COUNTS) {
-      for (int k = 0; k < 4; k++) buf[m++] = counts[i][k];
     } else {
-      buf[m++] = counts[i][0];
+      for (int k = 0; k < 4; k++) buf[m++] = counts[i][k];
     }
   }
   return m;
@@ -1431,10 +1435,8 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
       for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
       if (strain_wanted)
         for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
-    } else if (comm_stage == REV_COUNTS) {
-      for (int c = 0; c < 4; c++) counts[i][c] += buf[m++];
     } else {
-      counts[i][0] += buf[m++];
+      for (int c = 0; c < 4; c++) counts[i][c] += buf[m++];
     }
   }
 }

@@ -212,6 +212,10 @@ class PairMCA : public Pair {
   template <int D, bool TENSOR = true>
   void apply_pair_force(const ActivePair &p, const double *n, const double *F, double qa,
                         double qb);
+  template <int D>
+  void record_force(const ActivePair &p, const double *vt, double *n, double &qa, double &qb,
+                    double *F) const;
+  void store_tensor(int i, bool twod);
   void count_pair(const ActivePair &p, double klink);
   void count_pairs();
   template <int D> void stress_from_pairs();
