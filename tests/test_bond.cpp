@@ -431,6 +431,60 @@ TEST(BondKinetics, bound_never_skips_a_failing_pair)
   EXPECT_GT(near, 15000);
 }
 
+// The correction pass visits a fully linked pair only if one of its automata may break one
+// (FixMCABond::may_break: its share g = (A+1)/4 seq + 3(A-1)/4 mean - sigma_c/2 of phi_max is not
+// clearly negative). Random pairs of tensors scaled onto the Drucker-Prager surface and just
+// inside or outside it: a pair of two automata that may not break must not break in kinetics()
+// (equal tensors make phi_max = g_a + g_b exact: the margin case), and the test must skip most
+// pairs that are not close to failing (else it would be useless).
+TEST(BondKinetics, automaton_bound_never_skips_a_failing_linked_pair)
+{
+  Sim sim(MPI_COMM_SELF);
+  auto *f = kinetics_fix(sim);
+  ASSERT_NE(f, nullptr);
+  // FRAC: sigma_t 2e8, sigma_c 4e8 (A = 2), eps_max 1e-3; klink 1: scale 1/2
+  const double A = 2.0, sc = 4.0e8, de = 1.0e-5;
+  std::mt19937_64 rng(2468);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int failing = 0, skipped = 0, far = 0;
+  for (int n = 0; n < 20000; n++) {
+    double ta[6], tb[6];
+    const double mag = 4.0e8 * (0.2 + std::fabs(u(rng)));
+    for (double &c : ta) c = mag * u(rng);
+    const int kind = n % 3;    // 0: equal tensors, 1: opposite deviators, 2: any
+    for (int c = 0; c < 6; c++) tb[c] = (kind == 0) ? ta[c] : (kind == 1 ? -ta[c] : mag * u(rng));
+    if (kind == 1)
+      for (int c = 0; c < 3; c++) tb[c] += 2.0 * (ta[0] + ta[1] + ta[2]) / 3.0;
+    const double sigma = (n % 2) ? 1.0e8 : -1.0e8;
+    auto phi = [&](const double *a, const double *b) {
+      double s[6];
+      for (int c = 0; c < 6; c++) s[c] = 0.5 * (a[c] + b[c]);
+      return 0.5 * (A + 1.0) * LAMMPS_NS::MCA_NS::von_mises(s) +
+          1.5 * (A - 1.0) * LAMMPS_NS::MCA_NS::tensor_mean(s) - sc;
+    };
+    const double p0 = phi(ta, tb) + sc;
+    if (!(p0 > 0.0)) continue;
+    // onto the surface, then within 1e-9 of it (every fourth pair: well inside, 0.5 - 0.9)
+    const double off = ((n / 2) % 2 ? 1.0 : -1.0) * 1.0e-9 * std::fabs(u(rng));
+    const double fac = sc / p0 * ((n % 4 == 3) ? 0.5 + 0.4 * std::fabs(u(rng)) : 1.0 + off);
+    for (int c = 0; c < 6; c++) {
+      ta[c] *= fac;
+      tb[c] *= fac;
+    }
+    const auto a = share(ta, de, 0.0), b = share(tb, de, 0.0);
+    const bool visit = f->may_break(2, a.seq, a.mean) || f->may_break(2, b.seq, b.mean);
+    const double got = f->kinetics(1.0, sigma, 2, 2, a, b, 1);
+    failing += (got < 1.0);
+    if (!visit) {
+      skipped++;
+      ASSERT_EQ(got, 1.0) << "pair " << n << " phi " << phi(ta, tb);
+    }
+    if (n % 4 == 3) far++;
+  }
+  EXPECT_GT(failing, 3000);    // both sides of the surface are sampled
+  EXPECT_GT(skipped, far / 2);    // most pairs well inside are skipped
+}
+
 // The staged step applies each pair's trial force in the increment pass and, after the radial
 // return, only the correction F - F_trial of the pairs that the plastic correction or the bond
 // kinetics changed; the virial is tallied the same way. Both must add up to the final pair

@@ -3,8 +3,9 @@
    fix ID group mca/bond
 
    The fix holds the fracture and bonding parameters per type pair and the
-   global output; pair mca calls kinetics() for every pair in its force pass,
-   after the plastic correction (spec section 3, step 4).
+   global output; pair mca calls kinetics() in its correction pass, after the
+   plastic correction (spec section 3, step 4), for every pair that may change
+   (may_break(), PairMCA::mark_hot()).
 ------------------------------------------------------------------------- */
 
 #include "fix_mca_bond.h"
@@ -90,6 +91,13 @@ void FixMCABond::init()
         p.Wmax = f->W_max;
       }
     }
+  // an automaton of type i is a or b of its pairs: both orders of each type pair
+  share_bounds.assign(ntypes + 1, {});
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++)
+      for (const PairParams *p : {&params[i * (ntypes + 1) + j], &params[j * (ntypes + 1) + i]})
+        if (p->breakable)
+          share_bounds[i].push_back({0.25 * (p->A + 1.0), 0.75 * (p->A - 1.0), 0.5 * p->sigma_c});
 }
 
 /* ---------------------------------------------------------------------- */

@@ -53,16 +53,27 @@ class FixMCABond : public Fix {
   // count: 1 if this rank counts the pair's events (each pair is counted once)
   inline double kinetics(double klink, double sigma, int ta, int tb, const AtomShare &a,
                          const AtomShare &b, int count);
+  // eq. (9) for a fully linked pair (k_link = 1, so scale 1/2): phi_max = g_a + g_b with each
+  // automaton's share g = (A+1)/4 seq + 3(A-1)/4 mean - sigma_c/2 (seq, mean: its von Mises
+  // stress and mean stress). False when that share is clearly negative for every breakable
+  // partner type: a fully linked pair of two automata for which it is false cannot pass the
+  // test of kinetics() (the margin 1e-9 of the scale exceeds that test's 1e-12), so pair mca
+  // skips such pairs' kinetics exactly
+  inline bool may_break(int t, double seq, double mean) const;
   void begin_step();    // before the pair's force pass of a step
   void end_step();      // after it: sums over ranks, totals
 
  private:
   class PairMCA *pair;
   int ntypes;
-  std::vector<PairParams> params;       // (ntypes + 1)^2
-  int nbroken, nformed;                 // this rank, this step
-  double broken_total, formed_total;    // all ranks, cumulative (restart)
-  double broken_step, formed_step;      // all ranks, last step
+  std::vector<PairParams> params;    // (ntypes + 1)^2
+  struct ShareBound {
+    double alpha, beta, half_sc;    // (A+1)/4, 3(A-1)/4, sigma_c/2 of one breakable type pair
+  };
+  std::vector<std::vector<ShareBound>> share_bounds;    // per type: its breakable type pairs
+  int nbroken, nformed;                                 // this rank, this step
+  double broken_total, formed_total;                    // all ranks, cumulative (restart)
+  double broken_step, formed_step;                      // all ranks, last step
 };
 
 /* ---------------------------------------------------------------------- */
@@ -115,6 +126,15 @@ inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, c
     }
   }
   return klink;
+}
+
+inline bool FixMCABond::may_break(int t, double seq, double mean) const
+{
+  for (const ShareBound &b : share_bounds[t]) {
+    const double x = b.alpha * seq, y = b.beta * mean;
+    if (x + y - b.half_sc > -1.0e-9 * (x + std::fabs(y) + b.half_sc)) return true;
+  }
+  return false;
 }
 
 }    // namespace LAMMPS_NS

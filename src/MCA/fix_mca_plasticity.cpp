@@ -3,7 +3,7 @@
    fix ID group mca/plasticity [yield Y] [hardening H] [curve_end flat|extrapolate]
 
    The fix holds the response curves and the global output; pair mca calls
-   radial_return() inside its compute() (spec section 11: the staged algorithm
+   return_atom() inside its compute() (spec section 11: the staged algorithm
    lives in the pair) and applies the correction factors to its pairs.
 ------------------------------------------------------------------------- */
 
@@ -74,7 +74,7 @@ FixMCAPlasticity::FixMCAPlasticity(LAMMPS *lmp, int narg, char **arg) :
 
 int FixMCAPlasticity::setmask()
 {
-  return 0;    // no integrator hooks: pair mca calls radial_return()
+  return 0;    // no integrator hooks: pair mca calls return_atom()
 }
 
 /* ---------------------------------------------------------------------- */
@@ -120,42 +120,6 @@ void FixMCAPlasticity::init()
                    "Fix mca/plasticity: {} automata of plastic materials are outside group {}; "
                    "they stay elastic",
                    outside_all, group->names[igroup]);
-}
-
-/* ----------------------------------------------------------------------
-   eq. (8): D = dev(trial), sigma_eq = sqrt(3/2 D:D); where sigma_eq > sigma_pl(eps_pl):
-   d eps_pl from sigma_eq - 3G d eps_pl = sigma_pl(eps_pl + d eps_pl) (exact on each linear
-   piece of the curve), M = sigma_pl(eps_pl + d eps_pl) / sigma_eq, the deviator scaled by M;
-   dw = area under the curve over the increment (J/m^3)
-------------------------------------------------------------------------- */
-
-void FixMCAPlasticity::radial_return(int nlocal, double **trial, double *M, double **s)
-{
-  const int *mask = atom->mask, *type = atom->type;
-  nyield = 0;
-  nyield_step = update->ntimestep;
-  for (int i = 0; i < nlocal; i++) {
-    M[i] = 1.0;
-    s[i][PairMCA::S_DW] = 0.0;
-    const int t = type[i];
-    if (!plastic[t] || !(mask[i] & groupbit)) continue;
-    double *st = trial[i];
-    const double seq = von_mises(st);
-    const double epl = s[i][PairMCA::S_EPL];
-    const ResponseCurve &c = curve[t];
-    if (!(seq > c.stress(epl))) continue;
-    const double depl = c.plastic_increment(seq, epl, threeG[t]);
-    const double m = c.stress(epl + depl) / seq;
-    const double sm = tensor_mean(st);
-    for (int k = 0; k < 3; k++) st[k] = (st[k] - sm) * m + sm;
-    for (int k = 3; k < 6; k++) st[k] *= m;
-    M[i] = m;
-    const double dw = c.work(epl, epl + depl);
-    s[i][PairMCA::S_EPL] = epl + depl;
-    s[i][PairMCA::S_DW] = dw;
-    s[i][PairMCA::S_WPL] += dw;
-    nyield++;
-  }
 }
 
 /* ----------------------------------------------------------------------

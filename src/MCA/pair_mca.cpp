@@ -87,6 +87,8 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   dtheta = theta = invvol = Mfac = smean = nullptr;
   tens = nullptr;
   depsv = dwv = tseq = nullptr;
+  hot = nullptr;
+  nhot = 0;
   rev_de = 0;
   rev_stress = 1;
   fix_plastic = nullptr;
@@ -144,6 +146,7 @@ void PairMCA::destroy_scratch()
   memory->destroy(depsv);
   memory->destroy(dwv);
   memory->destroy(tseq);
+  memory->destroy(hot);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -568,6 +571,7 @@ void PairMCA::grow_scratch()
   memory->create(depsv, nmax, "pair:mca:depsv");
   memory->create(dwv, nmax, "pair:mca:dwv");
   memory->create(tseq, nmax, "pair:mca:tseq");
+  memory->create(hot, nmax, "pair:mca:hot");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -652,12 +656,11 @@ static inline void contact_arms(const double *h, double ra, double rb, double r,
 
 template <int D> void PairMCA::kinematic_pass(bool update_state)
 {
-  double **x = atom->x, **v = atom->v;
+  double **x = atom->x;
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   int *type = atom->type;
   const int nall = atom->nlocal + atom->nghost;
-  const double dt = update->dt;
   int **firsttouch = fix_history->firstflag;
   double **firsthist = fix_history->firstvalue;
 
@@ -725,22 +728,9 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
       p.dx[0] = dx[0];
       p.dx[1] = dx[1];
       p.dx[2] = dx[2];
-      if (!update_state) continue;
-
-      // d theta = tr de: the tangential part of de (7) has no trace, so the elongation
-      // is all this pass needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0, with the
-      // contact arms q = p r / (pa + pb) of contact_arms()
-      const double pa = radius[a] * (1.0 + h[H_EPSA]), pb = radius[b] * (1.0 + h[H_EPSB]);
-      const double pinv = 1.0 / (pa + pb);
-      double rm;
-      // S0 / r0 = face r0
-      const double w = cell.face * r0 * elongation<D>(dx, r, v[a], v[b], dt, rm, p.rminv);
-      p.sm = rm * pinv;
-      const double qa = pa * (r * pinv), qb = pb * (r * pinv);
-      dtheta[a] += w * qa * invvol[a];
-      dtheta[b] += w * qb * invvol[b];
     }
   }
+  if (update_state) volumetric_strain<D>();
   // in setup d theta is zero: nothing below changes the state
   if (force->newton_pair && update_state) {
     comm_stage = REV_DTHETA;
@@ -754,6 +744,39 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
   }
   comm_stage = FWD_THETA;
   comm->forward_comm(this, fwd_theta ? 2 : 1);
+}
+
+/* ----------------------------------------------------------------------
+   the volumetric strain increments of this step's pairs (a loop of its own: each pair's
+   chain of sqrt and divisions is long, and short loop bodies let the processor overlap
+   more pairs). d theta = tr de: the tangential part of de (7) has no trace, so the
+   elongation is all it needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0, with the
+   contact arms q = p r / (pa + pb) of contact_arms()
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::volumetric_strain()
+{
+  double **v = atom->v;
+  const double *radius = atom->radius;
+  const double dt = update->dt;
+  const double face = cell.face;
+  ActivePair *ap = active.data();
+  const size_t np = nactive;
+  for (size_t k = 0; k < np; k++) {
+    ActivePair &p = ap[k];
+    const int a = p.a, b = p.b;
+    const double *h = p.h;
+    const double r0 = radius[a] + radius[b];
+    const double pa = radius[a] * (1.0 + h[H_EPSA]), pb = radius[b] * (1.0 + h[H_EPSB]);
+    const double pinv = 1.0 / (pa + pb);
+    double rm;
+    // S0 / r0 = face r0
+    const double w = face * r0 * elongation<D>(p.dx, p.r, v[a], v[b], dt, rm, p.rminv);
+    p.sm = rm * pinv;
+    const double qa = pa * (p.r * pinv), qb = pb * (p.r * pinv);
+    dtheta[a] += w * qa * invvol[a];
+    dtheta[b] += w * qb * invvol[b];
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -821,18 +844,6 @@ template <int D> inline void PairMCA::contact_law(double *h, double mu_ab)
 }
 
 /* ----------------------------------------------------------------------
-   setup: forces from the stored state, no increments
-------------------------------------------------------------------------- */
-
-template <int D>
-static inline void static_kinematics(const double *dx, double r, PairKinematics &kin)
-{
-  unit_normal<D>(dx, r, kin.n);
-  for (int d = 0; d < 3; d++) kin.vt[d] = kin.dl[d] = 0.0;
-  kin.dr = 0.0;
-}
-
-/* ----------------------------------------------------------------------
    force on a of one pair: linked part on S0 k_link, contact part on S0 (1 - k_link)
    with viscous friction, F = S (sigma n + tau)
 ------------------------------------------------------------------------- */
@@ -873,14 +884,14 @@ inline void PairMCA::traction_force(const ActivePair &p, const double *n, const 
 ------------------------------------------------------------------------- */
 
 template <int D>
-inline void PairMCA::add_strain(const ActivePair &p, const PairKinematics &kin, double qa,
-                                double qb)
+inline void PairMCA::add_strain(const ActivePair &p, const double *n, const TrialVelocity &tv,
+                                double qa, double qb)
 {
-  // S0 / r0 = face r0
+  // S0 / r0 = face r0; the tangential increment dl = v_t dt (pair_kinematics_mid)
   const double w = cell.face * (atom->radius[p.a] + atom->radius[p.b]);
-  const double *n = kin.n;
-  const double e[3] = {kin.dr * n[0] + kin.dl[0], kin.dr * n[1] + kin.dl[1],
-                       kin.dr * n[2] + kin.dl[2]};
+  const double dt = update->dt;
+  const double e[3] = {tv.dr * n[0] + tv.v[0] * dt, tv.dr * n[1] + tv.v[1] * dt,
+                       tv.dr * n[2] + tv.v[2] * dt};
   add_face_tensor<D>(de[p.a], w * qa * invvol[p.a], n, e);
   add_face_tensor<D>(de[p.b], w * qb * invvol[p.b], n, e);
 }
@@ -1126,25 +1137,68 @@ void PairMCA::zero_sums(bool with_tensor, bool with_strain)
 
 template <int D> void PairMCA::increment_pass()
 {
-  double *radius = atom->radius;
   zero_sums(true, strain_wanted);
-  if (trial_vt.size() < nactive) trial_vt.resize(active.size());
-  PairKinematics kin;
+  increment_loop<D>(true);
+  force_loop<D, true>(false, strain_wanted);
+}
 
+/* ----------------------------------------------------------------------
+   the increments (5)-(6) of this step's pairs and (if wanted) the strain-increment tensors;
+   the contact-point velocities kept for force_loop (staged: every pair's, for the
+   correction pass too; fused: those of the pairs with a contact part). A loop of its own:
+   a pair's chain of dependent operations is long, and short loop bodies let the processor
+   overlap more pairs (bench/README.md).
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::increment_loop(bool staged)
+{
+  if (trial_vt.size() < nactive) trial_vt.resize(active.size());
+  if (staged && pair_atoms.size() < nactive) {
+    pair_atoms.resize(active.size());
+    partial.resize(active.size());
+  }
+  const bool keep_all = staged || strain_wanted;
+  PairKinematics kin;
+  npartial = 0;
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
     const ActivePair &p = active[k];
+    const double klink = p.h[H_KLINK];
+    const bool contact = klink < 1.0;
+    if (staged) {
+      pair_atoms[k] = {p.a, p.b};
+      if (klink > 0.0 && contact && fix_bond) partial[npartial++] = static_cast<int>(k);
+    }
     increment_pair<D>(p, kin);
-    double qa, qb;
-    contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
-    if (strain_wanted) add_strain<D>(p, kin, qa, qb);
-    double F[3];
-    traction_force<D>(p, kin.n, kin.vt, F);
-    for (int d = 0; d < 3; d++) trial_vt[k].v[d] = kin.vt[d];
-    apply_pair_force<D>(p, kin.n, F, qa, qb);
+    if (keep_all || contact) {
+      TrialVelocity &tv = trial_vt[k];
+      for (int d = 0; d < 3; d++) tv.v[d] = kin.vt[d];
+      tv.dr = kin.dr;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   forces and torques of this step's pairs from their records (and TENSOR: their faces'
+   shares of the automata's tensors (7)); tally: the pairs' energy; virial
+------------------------------------------------------------------------- */
+
+template <int D, bool TENSOR> void PairMCA::force_loop(bool tally, bool strain)
+{
+  const double zero[3] = {0.0, 0.0, 0.0};
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  const size_t np = nactive;
+  for (size_t k = 0; k < np; k++) {
+    const ActivePair &p = active[k];
+    double n[3], qa, qb, F[3];
+    record_force<D>(p, p.h[H_KLINK] < 1.0 ? trial_vt[k].v : zero, n, qa, qb, F);
+    if (strain) add_strain<D>(p, n, trial_vt[k], qa, qb);
+    apply_pair_force<D, TENSOR>(p, n, F, qa, qb);
+    if (tally) tally_pair_energy<D>(p);
+    // virial: force on a, x_a - x_b
     if (evflag)
-      ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0],
-                   -p.dx[1], -p.dx[2]);
+      ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0], -p.dx[1],
+                   -p.dx[2]);
   }
 }
 
@@ -1166,68 +1220,75 @@ void PairMCA::atom_stage()
   const int nall = nlocal + atom->nghost;
   const int *type = atom->type;
   const int twod = (domain->dimension == 2);
+  if (fix_plastic) fix_plastic->begin_return();
   for (int i = 0; i < nlocal; i++) {
+    double *si = s[i];
+    double *ti = tens[i];
     if (twod) {
       // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
-      stress[i][2] = s[i][S_SIGMA + 2] + lam[type[i]] * dtheta[i];
+      stress[i][2] = si[S_SIGMA + 2] + lam[type[i]] * dtheta[i];
       stress[i][4] = stress[i][5] = 0.0;
     }
-    for (int k = 0; k < 6; k++) tens[i][k] = stress[i][k];
+    for (int k = 0; k < 6; k++) ti[k] = stress[i][k];
+    if (fix_plastic) {
+      Mfac[i] = fix_plastic->return_atom(i, ti, si, tseq[i]);
+    } else {
+      Mfac[i] = 1.0;
+      if (fix_bond) tseq[i] = von_mises(ti);
+    }
+    smean[i] = tensor_mean(ti);    // the return keeps the mean
+    if (twod) si[S_SIGMA + 2] = ti[2];
+    if (fix_bond) {
+      depsv[i] = equivalent_strain(de[i]);
+      dwv[i] = si[S_DW];
+    }
   }
   // the ghosts' trial sums are in their owners now; the ghosts collect the corrections
   for (int i = nlocal; i < nall; i++)
     for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
-  if (fix_plastic)
-    fix_plastic->radial_return(nlocal, tens, Mfac, s);
-  else
-    for (int i = 0; i < nlocal; i++) Mfac[i] = 1.0;
-  for (int i = 0; i < nlocal; i++) {
-    smean[i] = tensor_mean(tens[i]);    // the return keeps the mean
-    if (twod) s[i][S_SIGMA + 2] = tens[i][2];
-  }
-  if (fix_bond)
-    for (int i = 0; i < nlocal; i++) {
-      tseq[i] = von_mises(tens[i]);
-      depsv[i] = equivalent_strain(de[i]);
-      dwv[i] = s[i][S_DW];
-    }
   comm_stage = FWD_PLASTIC;
   comm->forward_comm(this, fix_bond ? 11 : 2);
+  mark_hot();
 }
 
 /* ----------------------------------------------------------------------
-   fused pass 1: increments (real steps), forces, torques, the average stress tensor (7),
-   energy and virial
+   owned and ghost automata whose pairs the correction pass must visit: those that yielded
+   (M != 1: the plastic correction (8)), and with fix mca/bond those with plastic work this
+   step (bonding (10)-(12) needs dw_a + dw_b > 0) or for which a fully linked pair may meet
+   the fracture test (9) (FixMCABond::may_break). The partly linked pairs (0 < k_link < 1:
+   their ligament stress is the tensor / k_link) are visited anyway, from their list. Any
+   other pair keeps its trial state exactly in the correction pass.
+------------------------------------------------------------------------- */
+
+void PairMCA::mark_hot()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  const int *type = atom->type;
+  nhot = 0;
+  for (int i = 0; i < nall; i++) {
+    hot[i] = (Mfac[i] != 1.0) ||
+        (fix_bond && (dwv[i] != 0.0 || fix_bond->may_break(type[i], tseq[i], smean[i])));
+    nhot += hot[i];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   fused pass 1: increments (real steps), then forces, torques, energy and virial (the
+   average stress tensor (7) is made on demand, current_store)
 ------------------------------------------------------------------------- */
 
 template <int D> void PairMCA::force_pass(bool update_state)
 {
-  double *radius = atom->radius;
   zero_sums(false, update_state && strain_wanted);
-  if (trial_vt.size() < nactive) trial_vt.resize(active.size());
-  PairKinematics kin;
-
-  const size_t np = nactive;
-  for (size_t k = 0; k < np; k++) {
-    const ActivePair &p = active[k];
-    if (update_state)
-      increment_pair<D>(p, kin);
-    else
-      static_kinematics<D>(p.dx, p.r, kin);
-    double qa, qb;
-    contact_arms(p.h, radius[p.a], radius[p.b], p.r, qa, qb);
-    if (update_state && strain_wanted) add_strain<D>(p, kin, qa, qb);
-    double F[3];
-    traction_force<D>(p, kin.n, kin.vt, F);
-    if (p.h[H_KLINK] < 1.0)
-      for (int d = 0; d < 3; d++) trial_vt[k].v[d] = kin.vt[d];
-    apply_pair_force<D, false>(p, kin.n, F, qa, qb);
-    if (eflag_either) tally_pair_energy<D>(p);
-    // virial: force on a, x_a - x_b
-    if (evflag)
-      ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0],
-                   -p.dx[1], -p.dx[2]);
+  if (update_state) {
+    increment_loop<D>(false);
+  } else {
+    // setup: forces from the stored state, no increments (the contact points at rest)
+    if (trial_vt.size() < nactive) trial_vt.resize(active.size());
+    for (size_t k = 0; k < nactive; k++)
+      if (active[k].h[H_KLINK] < 1.0) trial_vt[k] = {{0.0, 0.0, 0.0}, 0.0};
   }
+  force_loop<D, false>(eflag_either, update_state && strain_wanted);
 }
 
 /* ----------------------------------------------------------------------
@@ -1239,8 +1300,19 @@ template <int D> void PairMCA::force_pass(bool update_state)
 template <int D> void PairMCA::correction_pass()
 {
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  // nothing to correct and no energy to tally: the trial state is final
+  if (nhot == 0 && npartial == 0 && !eflag_either) return;
   const size_t np = nactive;
+  size_t next_partial = 0;
   for (size_t k = 0; k < np; k++) {
+    // the pairs of automata that are not hot, unless partly linked, keep their trial state
+    // exactly (mark_hot, FixMCABond::may_break): only their energy is tallied
+    const bool part = (next_partial < npartial && partial[next_partial] == static_cast<int>(k));
+    next_partial += part;
+    if (!part && !hot[pair_atoms[k].a] && !hot[pair_atoms[k].b]) {
+      if (eflag_either) tally_pair_energy<D>(active[k]);
+      continue;
+    }
     const ActivePair &p = active[k];
     const double k0 = p.h[H_KLINK];
     const double *vt = trial_vt[k].v;
@@ -1303,7 +1375,9 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
     if (staged) store_tensor(i, twod);
     s[i][S_THETA] += dtheta[i];    // zero in setup
     if (!finite_state(s[i][S_THETA], atom->x[i], atom->f[i], atom->torque[i])) non_finite(i);
-    if (strain_wanted && update_state) s[i][S_EPSEQ] += equivalent_strain(de[i]);
+    // (the staged step with fix mca/bond has it in depsv)
+    if (strain_wanted && update_state)
+      s[i][S_EPSEQ] += (staged && fix_bond) ? depsv[i] : equivalent_strain(de[i]);
     if (eflag_either) {
       // volumetric (mean-stress) energy of the automaton, Omega (K - 2G/3) theta^2 / 2
       const double th = s[i][S_THETA];
@@ -1564,10 +1638,13 @@ void *PairMCA::extract(const char *str, int &dim)
 double PairMCA::memory_usage()
 {
   // per-automaton scratch: de, stress, tens (6 each), counts (4), dtheta, theta, invvol, Mfac,
-  // smean, depsv, dwv, tseq; per-pair scratch: the active pairs and (staged step) their
-  // contact-point velocities
-  const double atoms = static_cast<double>(nmax) * (6 + 6 + 6 + 4 + 8) * sizeof(double);
+  // smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their contact-point
+  // velocities and (staged step) their automata and the list of those with a contact part
+  const double atoms =
+      static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 8) * sizeof(double) + sizeof(char));
   const double pairs = static_cast<double>(active.capacity()) * sizeof(ActivePair) +
-      static_cast<double>(trial_vt.capacity()) * sizeof(TrialVelocity);
+      static_cast<double>(trial_vt.capacity()) * sizeof(TrialVelocity) +
+      static_cast<double>(pair_atoms.capacity()) * sizeof(PairAtoms) +
+      static_cast<double>(partial.capacity()) * sizeof(int);
   return Pair::memory_usage() + atoms + pairs;
 }

@@ -125,19 +125,22 @@ class PairMCA : public Pair {
 
   // per-atom scratch (owned + ghost), grown with atom->nmax
   int nmax;
-  double **de;        // strain-increment tensor (6) of this step
-  double **stress;    // average stress tensor (6) accumulated from the pairs
-  double **counts;    // linked pairs, contact pairs, linked area, all pairs area
-  double *dtheta;     // volumetric strain increment (forward-communicated)
-  double *theta;      // accumulated volumetric strain at the end of the step (energy steps
-                      // only: the pair energy; forward-communicated)
-  double *invvol;     // 1 / Omega of each automaton
-  double *Mfac;       // plastic correction factor sigma_pl / sigma_eq (1 = elastic)
-  double *smean;      // trial mean stress of each automaton (plastic correction)
-  double **tens;      // returned trial tensor (fix mca/bond: the pair tensor, eq. 9)
-  double *depsv;      // equivalent strain increment of this step (fix mca/bond)
-  double *dwv;        // plastic work increment of this step (fix mca/bond)
-  double *tseq;       // von Mises stress of tens (fix mca/bond)
+  double **de;           // strain-increment tensor (6) of this step
+  double **stress;       // average stress tensor (6) accumulated from the pairs
+  double **counts;       // linked pairs, contact pairs, linked area, all pairs area
+  double *dtheta;        // volumetric strain increment (forward-communicated)
+  double *theta;         // accumulated volumetric strain at the end of the step (energy steps
+                         // only: the pair energy; forward-communicated)
+  double *invvol;        // 1 / Omega of each automaton
+  double *Mfac;          // plastic correction factor sigma_pl / sigma_eq (1 = elastic)
+  double *smean;         // trial mean stress of each automaton (plastic correction)
+  double **tens;         // returned trial tensor (fix mca/bond: the pair tensor, eq. 9)
+  double *depsv;         // equivalent strain increment of this step (fix mca/bond)
+  double *dwv;           // plastic work increment of this step (fix mca/bond)
+  double *tseq;          // von Mises stress of tens (fix mca/bond)
+  unsigned char *hot;    // 1 if the automaton's pairs may change in the correction pass
+                         // (mark_hot)
+  int nhot;              // owned and ghost automata with hot set
   int comm_stage;
   int fwd_theta;            // 1 if FWD_THETA carries theta too (energy steps)
   bigint ncompute = 0;      // compute() calls
@@ -157,14 +160,25 @@ class PairMCA : public Pair {
   };
   std::vector<ActivePair> active;    // the first nactive entries are this step's pairs
   size_t nactive = 0;
-  // staged step: each pair's contact-point tangential velocity from the increments (the
-  // correction pass remakes the trial force of the pairs it changes from it); fused step:
-  // the same for the pairs with a contact part (their viscous traction, for the on-demand
-  // stress tensor)
+  // each pair's contact-point tangential velocity and elongation increment of the step, for
+  // the force loop's strain-increment tensor and the contact part's viscous traction, and
+  // (staged step) for the correction pass, which remakes the trial force of the pairs it
+  // changes; kept for every pair in the staged step or while the strain is wanted, else for
+  // the pairs with a contact part (the on-demand stress tensor uses them)
   struct TrialVelocity {
     double v[3];
+    double dr;
   };
   std::vector<TrialVelocity> trial_vt;
+  // staged step, written by the increment pass for the correction pass: each pair's automata
+  // (a compact stream for its scan) and (fix mca/bond) the partly linked pairs
+  // (0 < k_link < 1), ascending
+  struct PairAtoms {
+    int a, b;
+  };
+  std::vector<PairAtoms> pair_atoms;
+  std::vector<int> partial;
+  size_t npartial = 0;
 
   void allocate();
   void grow_scratch();
@@ -175,8 +189,12 @@ class PairMCA : public Pair {
   void set_type_parameters();
   template <int D> void step(bool update_state, bool staged);
   template <int D> void kinematic_pass(bool update_state);
+  template <int D> void volumetric_strain();
   template <int D> void increment_pass();
+  template <int D> void increment_loop(bool staged);
+  template <int D, bool TENSOR> void force_loop(bool tally, bool strain);
   void atom_stage();
+  void mark_hot();
   template <int D> void force_pass(bool update_state);
   template <int D> void correction_pass();
   void zero_sums(bool with_tensor, bool with_strain);
@@ -207,7 +225,8 @@ class PairMCA : public Pair {
   template <int D>
   void traction_force(const ActivePair &p, const double *n, const double *vt, double *F) const;
   template <int D>
-  void add_strain(const ActivePair &p, const MCA_NS::PairKinematics &kin, double qa, double qb);
+  void add_strain(const ActivePair &p, const double *n, const TrialVelocity &tv, double qa,
+                  double qb);
   template <int D> void plastic_correction(const ActivePair &p);
   template <int D, bool TENSOR = true>
   void apply_pair_force(const ActivePair &p, const double *n, const double *F, double qa,
