@@ -3,17 +3,20 @@
 
    One time step (spec section 3), inside compute():
      pass 0  kinematic_pass(): record management (initial links, new contacts,
-             separation), pair kinematics, each automaton's strain-increment
-             tensor (reverse comm), d theta (forward comm)
-     pass 1  force_pass(): elastic increments (5)-(6) with B = (K - 2G/3) d theta,
-             contact law, forces, torques
+             separation), the active pairs; volumetric_strain(): d theta of each
+             automaton (reverse comm, forward comm)
+     pass 1  force_pass(): increment_loop(), elastic increments (5)-(6) with
+             B = (K - 2G/3) d theta and the contact law; force_loop(), forces,
+             torques, the strain-increment tensor (if wanted)
      finish_atoms(): 2D plane-strain sigma_zz, theta, per-automaton store, energy
    With fix mca/plasticity or fix mca/bond pass 1 is staged:
-     increment_pass(): increments, trial forces and torques, the trial tensor (7)
+     increment_pass(): increment_loop(), then force_loop() with the trial tensor (7)
              (reverse comm)
-     atom_stage(): radial return (8) by the fix, M and sigma_mean to ghosts
-     correction_pass(): plastic correction and bond kinetics of each pair; the force
-             correction of the pairs they changed; the final tensor (reverse comm)
+     atom_stage(): radial return (8) by the fix per automaton, M, sigma_mean (and the
+             bond values) to ghosts; mark_hot(): the automata whose pairs may change
+     correction_pass(): plastic correction and bond kinetics of the pairs that may
+             change; the force correction of those they changed; the final tensor
+             (reverse comm)
    What only output reads is made on demand by current_store() from the last step's
    pairs: the pair counts and areas, and in the fused step the tensor (7).
 ------------------------------------------------------------------------- */
