@@ -336,6 +336,27 @@ LAMMPS_NS::FixMCABond *kinetics_fix(Sim &sim)
   return dynamic_cast<LAMMPS_NS::FixMCABond *>(sim.lmp->modify->get_fix_by_id("bond"));
 }
 
+// a random pair of tensors of one random magnitude (up to 4.8e8 Pa): kind 0 equal, 1 opposite
+// deviators with the same mean, 2 unrelated
+void random_tensor_pair(std::mt19937_64 &rng, std::uniform_real_distribution<double> &u, int kind,
+                        double *ta, double *tb)
+{
+  const double mag = 4.0e8 * (0.2 + std::fabs(u(rng)));
+  for (int c = 0; c < 6; c++) ta[c] = mag * u(rng);
+  for (int c = 0; c < 6; c++) tb[c] = (kind == 0) ? ta[c] : (kind == 1 ? -ta[c] : mag * u(rng));
+  if (kind == 1)
+    for (int c = 0; c < 3; c++) tb[c] += 2.0 * (ta[0] + ta[1] + ta[2]) / 3.0;
+}
+
+// eq. (9) in full: Drucker-Prager phi of the pair tensor scale (a + b)
+double pair_phi(double A, double sc, double scale, const double *a, const double *b)
+{
+  double s[6];
+  for (int c = 0; c < 6; c++) s[c] = scale * (a[c] + b[c]);
+  return 0.5 * (A + 1.0) * LAMMPS_NS::MCA_NS::von_mises(s) +
+      1.5 * (A - 1.0) * LAMMPS_NS::MCA_NS::tensor_mean(s) - sc;
+}
+
 }    // namespace
 
 // eqs. (9)-(12) on one pair, called directly: the W interpolation between its two end
@@ -396,22 +417,13 @@ TEST(BondKinetics, bound_never_skips_a_failing_pair)
   int failing = 0, near = 0;
   for (int n = 0; n < 20000; n++) {
     double ta[6], tb[6];
-    const double mag = 4.0e8 * (0.2 + std::fabs(u(rng)));
-    for (double &c : ta) c = mag * u(rng);
-    const int kind = n % 3;    // 0: equal deviators and means, 1: opposite deviators, 2: any
-    for (int c = 0; c < 6; c++) tb[c] = (kind == 0) ? ta[c] : (kind == 1 ? -ta[c] : mag * u(rng));
-    if (kind == 1)
-      for (int c = 0; c < 3; c++) tb[c] += 2.0 * (ta[0] + ta[1] + ta[2]) / 3.0;
+    random_tensor_pair(rng, u, n % 3, ta, tb);
     // scale the pair onto the surface, then just inside or outside it
     const double sigma = (n % 2) ? 1.0e8 : -1.0e8;
     const double klink = 0.25 + 0.75 * std::fabs(u(rng));
     const double scale = (sigma > 0.0) ? 0.5 / klink : 0.5;
     auto phi = [&](const double *a, const double *b) {
-      double s[6];
-      for (int c = 0; c < 6; c++) s[c] = scale * (a[c] + b[c]);
-      return 0.5 * (A + 1.0) * LAMMPS_NS::MCA_NS::von_mises(s) +
-          1.5 * (A - 1.0) * LAMMPS_NS::MCA_NS::tensor_mean(s) -
-          sc;
+      return pair_phi(A, sc, scale, a, b);
     };
     const double p0 = phi(ta, tb) + sc;
     if (!(p0 > 0.0)) continue;
@@ -449,18 +461,10 @@ TEST(BondKinetics, automaton_bound_never_skips_a_failing_linked_pair)
   int failing = 0, skipped = 0, far = 0;
   for (int n = 0; n < 20000; n++) {
     double ta[6], tb[6];
-    const double mag = 4.0e8 * (0.2 + std::fabs(u(rng)));
-    for (double &c : ta) c = mag * u(rng);
-    const int kind = n % 3;    // 0: equal tensors, 1: opposite deviators, 2: any
-    for (int c = 0; c < 6; c++) tb[c] = (kind == 0) ? ta[c] : (kind == 1 ? -ta[c] : mag * u(rng));
-    if (kind == 1)
-      for (int c = 0; c < 3; c++) tb[c] += 2.0 * (ta[0] + ta[1] + ta[2]) / 3.0;
+    random_tensor_pair(rng, u, n % 3, ta, tb);
     const double sigma = (n % 2) ? 1.0e8 : -1.0e8;
     auto phi = [&](const double *a, const double *b) {
-      double s[6];
-      for (int c = 0; c < 6; c++) s[c] = 0.5 * (a[c] + b[c]);
-      return 0.5 * (A + 1.0) * LAMMPS_NS::MCA_NS::von_mises(s) +
-          1.5 * (A - 1.0) * LAMMPS_NS::MCA_NS::tensor_mean(s) - sc;
+      return pair_phi(A, sc, 0.5, a, b);
     };
     const double p0 = phi(ta, tb) + sc;
     if (!(p0 > 0.0)) continue;
