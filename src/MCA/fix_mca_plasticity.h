@@ -35,7 +35,9 @@ class FixMCAPlasticity : public Fix {
   // step 3): begin_return() once, then return_atom() for every owned automaton. trial: the
   // automaton's trial stress tensor (xx yy zz xy xz yz, 2D with the plane-strain zz),
   // returned in place where it yields; srow: its row of the pair's per-automaton store, whose
-  // eps_pl, w_pl and dw columns are updated; seq: the von Mises stress of the returned tensor.
+  // eps_pl, w_pl and dw columns are updated; seq: on entry the von Mises stress of the trial
+  // tensor (pair mca computes it for every automaton in a loop of its own: short loop bodies
+  // overlap the square roots), on return that of the returned tensor.
   // Returns M = sigma_pl / sigma_eq (1 where elastic or outside the group).
   void begin_return()
   {
@@ -64,7 +66,6 @@ class FixMCAPlasticity : public Fix {
 
 inline double FixMCAPlasticity::return_atom(int i, double *st, double *srow, double &seq)
 {
-  seq = MCA_NS::von_mises(st);
   srow[PairMCA::S_DW] = 0.0;
   const int t = atom->type[i];
   if (!plastic[t] || !(atom->mask[i] & groupbit)) return 1.0;

@@ -13,6 +13,7 @@
 #define LMP_MCA_KERNEL_H
 
 #include <cmath>
+#include <cstddef>
 
 // the per-pair helpers of the hot loops: inlined even where the compiler's size heuristics
 // would keep a call (measured: -7% time for the elastic pair, 2D block of 60,000)
@@ -24,6 +25,15 @@
 
 namespace LAMMPS_NS {
 namespace MCA_NS {
+
+  // A per-atom array of LAMMPS (memory->create / grow: one contiguous block of rows of W
+  // doubles) seen as rows of its block: row i is base + W i, without loading the row
+  // pointer (the per-pair loops index such arrays twice per pair)
+  template <int W> struct Rows {
+    double *base;
+    explicit Rows(double **a) : base(a ? a[0] : nullptr) {}
+    double *operator[](int i) const { return base + static_cast<std::ptrdiff_t>(W) * i; }
+  };
 
   // relative motion of one pair over one step
   struct PairKinematics {

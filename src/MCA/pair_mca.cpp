@@ -41,6 +41,8 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <mpi.h>
@@ -659,7 +661,7 @@ static inline void contact_arms(const double *h, double ra, double rb, double r,
 
 template <int D> void PairMCA::kinematic_pass(bool update_state)
 {
-  double **x = atom->x;
+  const Rows<3> x(atom->x);
   double *radius = atom->radius;
   tagint *tag = atom->tag;
   int *type = atom->type;
@@ -673,8 +675,9 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
   // allocation in steady state
   size_t maxpairs = 0;
   for (int ii = 0; ii < list->inum; ii++) maxpairs += list->numneigh[list->ilist[ii]];
+  std::vector<ActivePair<D>> &active = this->active<D>();
   if (active.size() < maxpairs) active.resize(maxpairs + maxpairs / 8);
-  ActivePair *ap = active.data();
+  ActivePair<D> *ap = active.data();
   nactive = 0;
 
   const double tol2 = (1.0 + link_tol) * (1.0 + link_tol);
@@ -723,14 +726,12 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
                      mat[MAX(type2mat[itype], type2mat[jtype])].name);
       }
       const double r = std::sqrt(rsq);
-      ActivePair &p = ap[nactive++];
+      ActivePair<D> &p = ap[nactive++];
       p.h = h;
       p.a = a;
       p.b = b;
       p.r = r;
-      p.dx[0] = dx[0];
-      p.dx[1] = dx[1];
-      p.dx[2] = dx[2];
+      for (int d = 0; d < D; d++) p.dx[d] = dx[d];
     }
   }
   if (update_state) volumetric_strain<D>();
@@ -759,14 +760,16 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
 
 template <int D> void PairMCA::volumetric_strain()
 {
-  double **v = atom->v;
+  const Rows<3> v(atom->v);
   const double *radius = atom->radius;
   const double dt = update->dt;
   const double face = cell.face;
-  ActivePair *ap = active.data();
+  const ActivePair<D> *ap = active<D>().data();
+  if (midstep.size() < nactive) midstep.resize(active<D>().size());
+  MidStep *ms = midstep.data();
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
-    ActivePair &p = ap[k];
+    const ActivePair<D> &p = ap[k];
     const int a = p.a, b = p.b;
     const double *h = p.h;
     const double r0 = radius[a] + radius[b];
@@ -774,12 +777,33 @@ template <int D> void PairMCA::volumetric_strain()
     const double pinv = 1.0 / (pa + pb);
     double rm;
     // S0 / r0 = face r0
-    const double w = face * r0 * elongation<D>(p.dx, p.r, v[a], v[b], dt, rm, p.rminv);
-    p.sm = rm * pinv;
+    const double w = face * r0 * elongation<D>(p.dx, p.r, v[a], v[b], dt, rm, ms[k].rminv);
+    ms[k].sm = rm * pinv;
     const double qa = pa * (p.r * pinv), qb = pb * (p.r * pinv);
     dtheta[a] += w * qa * invvol[a];
     dtheta[b] += w * qb * invvol[b];
   }
+}
+
+/* ----------------------------------------------------------------------
+   the views of the per-atom arrays for one loop over the pairs
+------------------------------------------------------------------------- */
+
+PairMCA::PairArrays PairMCA::pair_arrays() const
+{
+  return {Rows<3>(atom->v),
+          Rows<3>(atom->omega),
+          Rows<3>(atom->f),
+          Rows<3>(atom->torque),
+          Rows<6>(stress),
+          Rows<6>(de),
+          atom->radius,
+          invvol,
+          dtheta,
+          atom->type,
+          force->newton_pair ? INT_MAX : atom->nlocal,
+          update->dt,
+          cell.face};
 }
 
 /* ----------------------------------------------------------------------
@@ -788,22 +812,22 @@ template <int D> void PairMCA::volumetric_strain()
 ------------------------------------------------------------------------- */
 
 template <int D>
-MCA_ALWAYS_INLINE void PairMCA::increment_pair(const ActivePair &p, PairKinematics &kin)
+MCA_ALWAYS_INLINE void PairMCA::increment_pair(const PairArrays &A, const ActivePair<D> &p,
+                                               const MidStep &ms, PairKinematics &kin)
 {
-  double **v = atom->v, **omega = atom->omega;
-  double *radius = atom->radius;
+  const Rows<3> &v = A.v, &omega = A.omega;
   const int a = p.a, b = p.b;
-  const int ta = atom->type[a], tb = atom->type[b];
-  const double ra = radius[a], rb = radius[b];
+  const int ta = A.type[a], tb = A.type[b];
+  const double ra = A.radius[a], rb = A.radius[b];
   double *h = p.h;
   double *taul = &h[H_TAUL], *tauc = &h[h_tauc<D>()];
   const double klink = h[H_KLINK];
   // the linked part's traction lives while k_link > 0, the contact part's while
   // k_link < 1 (a contact part appears stress-free when a link starts to break)
   const bool linked = klink > 0.0, contact = klink < 1.0;
-  const double dt = update->dt;
+  const double dt = A.dt;
 
-  pair_kinematics_mid<D>(p.dx, p.r, p.rminv, p.sm, v[a], v[b], omega[a], omega[b],
+  pair_kinematics_mid<D>(p.dx, p.r, ms.rminv, ms.sm, v[a], v[b], omega[a], omega[b],
                          ra * (1.0 + h[H_EPSA]), rb * (1.0 + h[H_EPSB]), dt, kin);
   // eq. (6), 3D: tau follows the contact plane and the pair's spin about n. (2D keeps
   // tau as its component along t = z x n, which turns with the pair by itself.)
@@ -817,7 +841,7 @@ MCA_ALWAYS_INLINE void PairMCA::increment_pair(const ActivePair &p, PairKinemati
 
   // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
   const PairLaw law = law_of(ta, tb, ra, rb);
-  const double Ba = lam[ta] * dtheta[a], Bb = lam[tb] * dtheta[b];
+  const double Ba = lam[ta] * A.dtheta[a], Bb = lam[tb] * A.dtheta[b];
   const double dsig = normal_increment(law, kin.dr, Ba, Bb);
   h[H_EPSA] += strain_share(dsig, Ba, inv2G[ta]);
   h[H_EPSB] += strain_share(dsig, Bb, inv2G[tb]);
@@ -852,11 +876,12 @@ template <int D> inline void PairMCA::contact_law(double *h, double mu_ab)
 ------------------------------------------------------------------------- */
 
 template <int D>
-inline void PairMCA::traction_force(const ActivePair &p, const double *n, const double *vt,
-                                    double *F) const
+inline void PairMCA::traction_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
+                                    const double *vt, double *F) const
 {
   const double *h = p.h;
-  const double S0 = cell.face_area(atom->radius[p.a] + atom->radius[p.b]);
+  const double r0 = A.radius[p.a] + A.radius[p.b];
+  const double S0 = A.face * r0 * r0;    // cell.face_area(r0)
   const double klink = h[H_KLINK];
   const double sigma = h[H_SIGMA];
   const double *taul = &h[H_TAUL], *tauc = &h[h_tauc<D>()];
@@ -864,7 +889,7 @@ inline void PairMCA::traction_force(const ActivePair &p, const double *n, const 
     // tangential traction along t = z x n = (-n_y, n_x)
     double sn = sigma, ts = taul[0];
     if (klink < 1.0) {
-      const double visc = eta[atom->type[p.a]][atom->type[p.b]];
+      const double visc = eta[A.type[p.a]][A.type[p.b]];
       const double vts = -vt[0] * n[1] + vt[1] * n[0];
       sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
       ts = klink * taul[0] + (1.0 - klink) * (tauc[0] + visc * vts);
@@ -875,7 +900,7 @@ inline void PairMCA::traction_force(const ActivePair &p, const double *n, const 
   } else if (klink == 1.0) {
     for (int d = 0; d < 3; d++) F[d] = S0 * (sigma * n[d] + taul[d]);
   } else {
-    const double visc = eta[atom->type[p.a]][atom->type[p.b]];
+    const double visc = eta[A.type[p.a]][A.type[p.b]];
     const double sn = klink * sigma + (1.0 - klink) * MIN(sigma, 0.0);
     for (int d = 0; d < 3; d++)
       F[d] = S0 * (sn * n[d] + klink * taul[d] + (1.0 - klink) * (tauc[d] + visc * vt[d]));
@@ -887,16 +912,16 @@ inline void PairMCA::traction_force(const ActivePair &p, const double *n, const 
 ------------------------------------------------------------------------- */
 
 template <int D>
-inline void PairMCA::add_strain(const ActivePair &p, const double *n, const TrialVelocity &tv,
-                                double qa, double qb)
+inline void PairMCA::add_strain(const PairArrays &A, const ActivePair<D> &p, const double *n,
+                                const TrialVelocity<D> &tv, double qa, double qb)
 {
   // S0 / r0 = face r0; the tangential increment dl = v_t dt (pair_kinematics_mid)
-  const double w = cell.face * (atom->radius[p.a] + atom->radius[p.b]);
-  const double dt = update->dt;
+  const double w = A.face * (A.radius[p.a] + A.radius[p.b]);
+  const double dt = A.dt;
   const double e[3] = {tv.dr * n[0] + tv.v[0] * dt, tv.dr * n[1] + tv.v[1] * dt,
-                       tv.dr * n[2] + tv.v[2] * dt};
-  add_face_tensor<D>(de[p.a], w * qa * invvol[p.a], n, e);
-  add_face_tensor<D>(de[p.b], w * qb * invvol[p.b], n, e);
+                       D == 3 ? tv.dr * n[2] + tv.v[D - 1] * dt : 0.0};
+  add_face_tensor<D>(A.de[p.a], w * qa * A.invvol[p.a], n, e);
+  add_face_tensor<D>(A.de[p.b], w * qb * A.invvol[p.b], n, e);
 }
 
 /* ----------------------------------------------------------------------
@@ -906,7 +931,7 @@ inline void PairMCA::add_strain(const ActivePair &p, const double *n, const Tria
      tau'   = tau (M_a + M_b) / 2
 ------------------------------------------------------------------------- */
 
-template <int D> inline void PairMCA::plastic_correction(const ActivePair &p)
+template <int D> inline void PairMCA::plastic_correction(const ActivePair<D> &p)
 {
   const double Ma = Mfac[p.a], Mb = Mfac[p.b];
   double *h = p.h;
@@ -927,7 +952,7 @@ template <int D> inline void PairMCA::plastic_correction(const ActivePair &p)
    traction when a contact bonds, the contact traction when a full link starts to break.
 ------------------------------------------------------------------------- */
 
-inline double PairMCA::bond_kinetics(const ActivePair &p, int count) const
+template <int D> inline double PairMCA::bond_kinetics(const ActivePair<D> &p, int count) const
 {
   const double *h = p.h;
   const int a = p.a, b = p.b;
@@ -936,7 +961,7 @@ inline double PairMCA::bond_kinetics(const ActivePair &p, int count) const
   return fix_bond->kinetics(h[H_KLINK], h[H_SIGMA], atom->type[a], atom->type[b], sa, sb, count);
 }
 
-template <int D> inline void PairMCA::set_link(const ActivePair &p, double k1)
+template <int D> inline void PairMCA::set_link(const ActivePair<D> &p, double k1)
 {
   double *h = p.h;
   const double k0 = h[H_KLINK];
@@ -954,19 +979,18 @@ template <int D> inline void PairMCA::set_link(const ActivePair &p, double k1)
 ------------------------------------------------------------------------- */
 
 template <int D>
-inline void PairMCA::record_force(const ActivePair &p, const double *vt, double *n, double &qa,
-                                  double &qb, double *F) const
+inline void PairMCA::record_force(const PairArrays &A, const ActivePair<D> &p, const double *vt,
+                                  double *n, double &qa, double &qb, double *F) const
 {
   unit_normal<D>(p.dx, p.r, n);
-  contact_arms(p.h, atom->radius[p.a], atom->radius[p.b], p.r, qa, qb);
-  traction_force<D>(p, n, vt, F);
+  contact_arms(p.h, A.radius[p.a], A.radius[p.b], p.r, qa, qb);
+  traction_force<D>(A, p, n, vt, F);
 }
 
-// the summed tensor (7) of owned automaton i into the store; in 2D sigma_zz is state
-inline void PairMCA::store_tensor(int i, bool twod)
+// the summed tensor (7) st of an owned automaton into its store row si (from S_SIGMA); in
+// 2D sigma_zz is state
+static inline void store_tensor(double *si, double *st, bool twod)
 {
-  double *si = &fix_store->astore[i][S_SIGMA];
-  double *st = stress[i];
   if (twod) {
     st[2] = si[2];
     st[4] = st[5] = 0.0;
@@ -981,23 +1005,21 @@ inline void PairMCA::store_tensor(int i, bool twod)
 ------------------------------------------------------------------------- */
 
 template <int D, bool TENSOR>
-inline void PairMCA::apply_pair_force(const ActivePair &p, const double *n, const double *F,
-                                      double qa, double qb)
+inline void PairMCA::apply_pair_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
+                                      const double *F, double qa, double qb)
 {
-  double **f = atom->f, **torque = atom->torque;
+  const Rows<3> &f = A.f, &torque = A.torque;
   const int a = p.a, b = p.b;
-  const int nlocal = atom->nlocal;
-  const int newton_pair = force->newton_pair;
   const double nxF[3] = {D == 3 ? n[1] * F[2] - n[2] * F[1] : 0.0,
                          D == 3 ? n[2] * F[0] - n[0] * F[2] : 0.0, n[0] * F[1] - n[1] * F[0]};
-  if (newton_pair || a < nlocal) {
+  if (a < A.nforced) {
     for (int d = 0; d < D; d++) f[a][d] += F[d];
     if (D == 3)
       for (int d = 0; d < 3; d++) torque[a][d] += qa * nxF[d];
     else
       torque[a][2] += qa * nxF[2];
   }
-  if (newton_pair || b < nlocal) {
+  if (b < A.nforced) {
     for (int d = 0; d < D; d++) f[b][d] -= F[d];
     if (D == 3)
       for (int d = 0; d < 3; d++) torque[b][d] += qb * nxF[d];
@@ -1005,8 +1027,8 @@ inline void PairMCA::apply_pair_force(const ActivePair &p, const double *n, cons
       torque[b][2] += qb * nxF[2];
   }
   if (TENSOR) {
-    add_face_tensor<D>(stress[a], qa * invvol[a], n, F);
-    add_face_tensor<D>(stress[b], qb * invvol[b], n, F);
+    add_face_tensor<D>(A.stress[a], qa * A.invvol[a], n, F);
+    add_face_tensor<D>(A.stress[b], qb * A.invvol[b], n, F);
   }
 }
 
@@ -1014,7 +1036,7 @@ inline void PairMCA::apply_pair_force(const ActivePair &p, const double *n, cons
    linked and contact pairs and areas of both automata
 ------------------------------------------------------------------------- */
 
-inline void PairMCA::count_pair(const ActivePair &p, double klink)
+template <int D> inline void PairMCA::count_pair(const ActivePair<D> &p, double klink)
 {
   const int a = p.a, b = p.b;
   const double S0 = cell.face_area(atom->radius[a] + atom->radius[b]);
@@ -1030,9 +1052,18 @@ inline void PairMCA::count_pair(const ActivePair &p, double klink)
 // the counts of all this step's pairs into the store (reverse-communicated)
 void PairMCA::count_pairs()
 {
+  if (domain->dimension == 2)
+    count_pairs_of<2>();
+  else
+    count_pairs_of<3>();
+}
+
+template <int D> void PairMCA::count_pairs_of()
+{
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) counts[i][0] = counts[i][1] = counts[i][2] = counts[i][3] = 0.0;
-  for (size_t k = 0; k < nactive; k++) count_pair(active[k], active[k].h[H_KLINK]);
+  const ActivePair<D> *ap = active<D>().data();
+  for (size_t k = 0; k < nactive; k++) count_pair<D>(ap[k], ap[k].h[H_KLINK]);
   if (force->newton_pair) {
     comm_stage = REV_COUNTS;
     comm->reverse_comm(this, 4);
@@ -1067,12 +1098,15 @@ template <int D> void PairMCA::stress_from_pairs()
   const int nlocal = atom->nlocal;
   zero_sums(true, false);
   const double zero[3] = {0.0, 0.0, 0.0};
+  const PairArrays A = pair_arrays();
+  const ActivePair<D> *ap = active<D>().data();
+  const TrialVelocity<D> *tvs = trial_vt<D>().data();
   for (size_t k = 0; k < nactive; k++) {
-    const ActivePair &p = active[k];
+    const ActivePair<D> &p = ap[k];
     double n[3], qa, qb, F[3];
-    record_force<D>(p, p.h[H_KLINK] < 1.0 ? trial_vt[k].v : zero, n, qa, qb, F);
-    add_face_tensor<D>(stress[p.a], qa * invvol[p.a], n, F);
-    add_face_tensor<D>(stress[p.b], qb * invvol[p.b], n, F);
+    record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
+    add_face_tensor<D>(A.stress[p.a], qa * A.invvol[p.a], n, F);
+    add_face_tensor<D>(A.stress[p.b], qb * A.invvol[p.b], n, F);
   }
   if (force->newton_pair) {
     rev_de = 0;
@@ -1080,7 +1114,7 @@ template <int D> void PairMCA::stress_from_pairs()
     comm_stage = REV_STRESS;
     comm->reverse_comm(this, 6);
   }
-  for (int i = 0; i < nlocal; i++) store_tensor(i, D == 2);
+  for (int i = 0; i < nlocal; i++) store_tensor(&fix_store->astore[i][S_SIGMA], stress[i], D == 2);
   nstressed = ncompute;
 }
 
@@ -1090,7 +1124,7 @@ template <int D> void PairMCA::stress_from_pairs()
    automata this rank owns
 ------------------------------------------------------------------------- */
 
-template <int D> inline void PairMCA::tally_pair_energy(const ActivePair &p)
+template <int D> inline void PairMCA::tally_pair_energy(const ActivePair<D> &p)
 {
   const int a = p.a, b = p.b;
   const int ta = atom->type[a], tb = atom->type[b];
@@ -1124,13 +1158,10 @@ template <int D> inline void PairMCA::tally_pair_energy(const ActivePair &p)
 
 void PairMCA::zero_sums(bool with_tensor, bool with_strain)
 {
-  const int nall = atom->nlocal + atom->nghost;
-  if (with_tensor)
-    for (int i = 0; i < nall; i++)
-      for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
-  if (with_strain)
-    for (int i = 0; i < nall; i++)
-      for (int k = 0; k < 6; k++) de[i][k] = 0.0;
+  // the rows are one block (memory->create)
+  const size_t n = 6 * static_cast<size_t>(atom->nlocal + atom->nghost);
+  if (with_tensor && n) std::fill_n(stress[0], n, 0.0);
+  if (with_strain && n) std::fill_n(de[0], n, 0.0);
 }
 
 /* ----------------------------------------------------------------------
@@ -1141,8 +1172,25 @@ void PairMCA::zero_sums(bool with_tensor, bool with_strain)
 template <int D> void PairMCA::increment_pass()
 {
   zero_sums(true, strain_wanted);
-  increment_loop<D>(true);
-  force_loop<D, true>(false, strain_wanted);
+  prepare_increments<D>(true);
+  const PairArrays A = pair_arrays();
+  increment_loop<D>(A, true);
+  force_loop<D, true>(A, false, strain_wanted);
+}
+
+/* ----------------------------------------------------------------------
+   the per-pair arrays of the increments (they only grow: no allocation in steady state)
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::prepare_increments(bool staged)
+{
+  const size_t cap = active<D>().size();
+  if (trial_vt<D>().size() < nactive) trial_vt<D>().resize(cap);
+  if (staged && pair_atoms.size() < nactive) {
+    pair_atoms.resize(cap);
+    partial.resize(cap);
+  }
+  npartial = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -1153,29 +1201,26 @@ template <int D> void PairMCA::increment_pass()
    overlap more pairs (bench/README.md).
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::increment_loop(bool staged)
+template <int D> void PairMCA::increment_loop(const PairArrays &A, bool staged)
 {
-  if (trial_vt.size() < nactive) trial_vt.resize(active.size());
-  if (staged && pair_atoms.size() < nactive) {
-    pair_atoms.resize(active.size());
-    partial.resize(active.size());
-  }
   const bool keep_all = staged || strain_wanted;
+  const ActivePair<D> *ap = active<D>().data();
+  const MidStep *ms = midstep.data();
+  TrialVelocity<D> *tvs = trial_vt<D>().data();
   PairKinematics kin;
-  npartial = 0;
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
-    const ActivePair &p = active[k];
+    const ActivePair<D> &p = ap[k];
     const double klink = p.h[H_KLINK];
     const bool contact = klink < 1.0;
     if (staged) {
       pair_atoms[k] = {p.a, p.b};
       if (klink > 0.0 && contact && fix_bond) partial[npartial++] = static_cast<int>(k);
     }
-    increment_pair<D>(p, kin);
+    increment_pair<D>(A, p, ms[k], kin);
     if (keep_all || contact) {
-      TrialVelocity &tv = trial_vt[k];
-      for (int d = 0; d < 3; d++) tv.v[d] = kin.vt[d];
+      TrialVelocity<D> &tv = tvs[k];
+      for (int d = 0; d < D; d++) tv.v[d] = kin.vt[d];
       tv.dr = kin.dr;
     }
   }
@@ -1186,22 +1231,24 @@ template <int D> void PairMCA::increment_loop(bool staged)
    shares of the automata's tensors (7)); tally: the pairs' energy; virial
 ------------------------------------------------------------------------- */
 
-template <int D, bool TENSOR> void PairMCA::force_loop(bool tally, bool strain)
+template <int D, bool TENSOR> void PairMCA::force_loop(const PairArrays &A, bool tally, bool strain)
 {
   const double zero[3] = {0.0, 0.0, 0.0};
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  const ActivePair<D> *ap = active<D>().data();
+  const TrialVelocity<D> *tvs = trial_vt<D>().data();
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
-    const ActivePair &p = active[k];
+    const ActivePair<D> &p = ap[k];
     double n[3], qa, qb, F[3];
-    record_force<D>(p, p.h[H_KLINK] < 1.0 ? trial_vt[k].v : zero, n, qa, qb, F);
-    if (strain) add_strain<D>(p, n, trial_vt[k], qa, qb);
-    apply_pair_force<D, TENSOR>(p, n, F, qa, qb);
+    record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
+    if (strain) add_strain<D>(A, p, n, tvs[k], qa, qb);
+    apply_pair_force<D, TENSOR>(A, p, n, F, qa, qb);
     if (tally) tally_pair_energy<D>(p);
     // virial: force on a, x_a - x_b
     if (evflag)
       ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0], -p.dx[1],
-                   -p.dx[2]);
+                   (D == 3 ? -p.dx[2] : 0.0));
   }
 }
 
@@ -1218,32 +1265,38 @@ void PairMCA::atom_stage()
     comm_stage = REV_TRIAL;
     comm->reverse_comm(this, strain_wanted ? 12 : 6);
   }
-  double **s = fix_store->astore;
+  const Rows<NSTORE> s(fix_store->astore);
+  const Rows<6> stress(this->stress), tens(this->tens), de(this->de);
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int *type = atom->type;
   const int twod = (domain->dimension == 2);
   if (fix_plastic) fix_plastic->begin_return();
-  for (int i = 0; i < nlocal; i++) {
-    double *si = s[i];
-    double *ti = tens[i];
-    if (twod) {
-      // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
-      stress[i][2] = si[S_SIGMA + 2] + lam[type[i]] * dtheta[i];
-      stress[i][4] = stress[i][5] = 0.0;
+  // in blocks of automata: first the trial tensors and their von Mises stresses (and the
+  // equivalent strain increments), in a loop of their own (a short body: the processor
+  // overlaps the square roots of many automata), then the return; the block's rows stay
+  // in cache between the two (bench/README.md)
+  constexpr int block = 256;
+  for (int i0 = 0; i0 < nlocal; i0 += block) {
+    const int i1 = MIN(i0 + block, nlocal);
+    for (int i = i0; i < i1; i++) {
+      double *ti = tens[i];
+      if (twod) {
+        // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
+        stress[i][2] = s[i][S_SIGMA + 2] + lam[type[i]] * dtheta[i];
+        stress[i][4] = stress[i][5] = 0.0;
+      }
+      for (int k = 0; k < 6; k++) ti[k] = stress[i][k];
+      tseq[i] = von_mises(ti);
+      if (fix_bond) depsv[i] = equivalent_strain(de[i]);
     }
-    for (int k = 0; k < 6; k++) ti[k] = stress[i][k];
-    if (fix_plastic) {
-      Mfac[i] = fix_plastic->return_atom(i, ti, si, tseq[i]);
-    } else {
-      Mfac[i] = 1.0;
-      if (fix_bond) tseq[i] = von_mises(ti);
-    }
-    smean[i] = tensor_mean(ti);    // the return keeps the mean
-    if (twod) si[S_SIGMA + 2] = ti[2];
-    if (fix_bond) {
-      depsv[i] = equivalent_strain(de[i]);
-      dwv[i] = si[S_DW];
+    for (int i = i0; i < i1; i++) {
+      double *si = s[i];
+      double *ti = tens[i];
+      Mfac[i] = fix_plastic ? fix_plastic->return_atom(i, ti, si, tseq[i]) : 1.0;
+      smean[i] = tensor_mean(ti);    // the return keeps the mean
+      if (twod) si[S_SIGMA + 2] = ti[2];
+      if (fix_bond) dwv[i] = si[S_DW];
     }
   }
   // the ghosts' trial sums are in their owners now; the ghosts collect the corrections
@@ -1283,15 +1336,17 @@ void PairMCA::mark_hot()
 template <int D> void PairMCA::force_pass(bool update_state)
 {
   zero_sums(false, update_state && strain_wanted);
-  if (update_state) {
-    increment_loop<D>(false);
-  } else {
-    // setup: forces from the stored state, no increments (the contact points at rest)
-    if (trial_vt.size() < nactive) trial_vt.resize(active.size());
+  prepare_increments<D>(false);
+  // setup: forces from the stored state, no increments (the contact points at rest)
+  const ActivePair<D> *ap = active<D>().data();
+  TrialVelocity<D> *tvs = trial_vt<D>().data();
+  if (!update_state)
     for (size_t k = 0; k < nactive; k++)
-      if (active[k].h[H_KLINK] < 1.0) trial_vt[k] = {{0.0, 0.0, 0.0}, 0.0};
-  }
-  force_loop<D, false>(eflag_either, update_state && strain_wanted);
+      if (ap[k].h[H_KLINK] < 1.0) tvs[k] = TrialVelocity<D>{};
+  const PairArrays A = pair_arrays();
+  const bool strain = update_state && strain_wanted;
+  if (update_state) increment_loop<D>(A, false);
+  force_loop<D, false>(A, eflag_either, strain);
 }
 
 /* ----------------------------------------------------------------------
@@ -1305,6 +1360,9 @@ template <int D> void PairMCA::correction_pass()
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   // nothing to correct and no energy to tally: the trial state is final
   if (nhot == 0 && npartial == 0 && !eflag_either) return;
+  const PairArrays A = pair_arrays();
+  const ActivePair<D> *ap = active<D>().data();
+  const TrialVelocity<D> *tvs = trial_vt<D>().data();
   const size_t np = nactive;
   size_t next_partial = 0;
   for (size_t k = 0; k < np; k++) {
@@ -1313,19 +1371,19 @@ template <int D> void PairMCA::correction_pass()
     const bool part = (next_partial < npartial && partial[next_partial] == static_cast<int>(k));
     next_partial += part;
     if (!part && !hot[pair_atoms[k].a] && !hot[pair_atoms[k].b]) {
-      if (eflag_either) tally_pair_energy<D>(active[k]);
+      if (eflag_either) tally_pair_energy<D>(ap[k]);
       continue;
     }
-    const ActivePair &p = active[k];
+    const ActivePair<D> &p = ap[k];
     const double k0 = p.h[H_KLINK];
-    const double *vt = trial_vt[k].v;
+    const double *vt = tvs[k].v;
     // a pair about to change: its trial force remade exactly as the increment pass made it
     // (same record, normal, arms and contact-point velocity; the corrections change neither
     // the strain shares nor the arms)
     double n[3], qa, qb, Ft[3];
     bool changed = false;
     auto remake_trial = [&]() {
-      record_force<D>(p, vt, n, qa, qb, Ft);
+      record_force<D>(A, p, vt, n, qa, qb, Ft);
       changed = true;
     };
     if (Mfac[p.a] != 1.0 || Mfac[p.b] != 1.0) {
@@ -1333,7 +1391,7 @@ template <int D> void PairMCA::correction_pass()
       plastic_correction<D>(p);
     }
     if (fix_bond) {
-      const double k1 = bond_kinetics(p, newton_pair || p.a < nlocal);
+      const double k1 = bond_kinetics<D>(p, newton_pair || p.a < nlocal);
       if (k1 != k0) {
         if (!changed) remake_trial();
         set_link<D>(p, k1);
@@ -1341,12 +1399,12 @@ template <int D> void PairMCA::correction_pass()
     }
     if (changed) {
       double F[3];
-      traction_force<D>(p, n, vt, F);
+      traction_force<D>(A, p, n, vt, F);
       const double dF[3] = {F[0] - Ft[0], F[1] - Ft[1], F[2] - Ft[2]};
-      apply_pair_force<D>(p, n, dF, qa, qb);
+      apply_pair_force<D>(A, p, n, dF, qa, qb);
       if (evflag)
         ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, dF[0], dF[1], dF[2], -p.dx[0],
-                     -p.dx[1], -p.dx[2]);
+                     -p.dx[1], (D == 3 ? -p.dx[2] : 0.0));
     }
     if (eflag_either) tally_pair_energy<D>(p);
   }
@@ -1368,16 +1426,19 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
     comm_stage = REV_STRESS;
     comm->reverse_comm(this, 6 * (rev_de + rev_stress));
   }
-  double **s = fix_store->astore;
-  int *type = atom->type;
+  const Rows<NSTORE> s(fix_store->astore);
+  const Rows<3> x(atom->x), f(atom->f), torque(atom->torque);
+  const Rows<6> st(stress);
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
   const int twod = (domain->dimension == 2);
-  for (int i = 0; i < atom->nlocal; i++) {
+  for (int i = 0; i < nlocal; i++) {
     double *si = &s[i][S_SIGMA];
     // d sigma_zz = (K - 2G/3)(de_xx + de_yy) (staged: done, and returned, in atom_stage)
     if (twod && update_state && !staged) si[2] += lam[type[i]] * dtheta[i];
-    if (staged) store_tensor(i, twod);
+    if (staged) store_tensor(si, st[i], twod);
     s[i][S_THETA] += dtheta[i];    // zero in setup
-    if (!finite_state(s[i][S_THETA], atom->x[i], atom->f[i], atom->torque[i])) non_finite(i);
+    if (!finite_state(s[i][S_THETA], x[i], f[i], torque[i])) non_finite(i);
     // (the staged step with fix mca/bond has it in depsv)
     if (strain_wanted && update_state)
       s[i][S_EPSEQ] += (staged && fix_bond) ? depsv[i] : equivalent_strain(de[i]);
@@ -1392,7 +1453,7 @@ void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
   if (staged) nstressed = ncompute;
   if (first_links) {
     count_pairs();
-    for (int i = 0; i < atom->nlocal; i++) s[i][S_AREA0] = s[i][S_AREA];
+    for (int i = 0; i < nlocal; i++) s[i][S_AREA0] = s[i][S_AREA];
   }
 }
 
@@ -1645,8 +1706,11 @@ double PairMCA::memory_usage()
   // velocities and (staged step) their automata and the list of those with a contact part
   const double atoms =
       static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 8) * sizeof(double) + sizeof(char));
-  const double pairs = static_cast<double>(active.capacity()) * sizeof(ActivePair) +
-      static_cast<double>(trial_vt.capacity()) * sizeof(TrialVelocity) +
+  const double pairs = static_cast<double>(active2.capacity()) * sizeof(ActivePair<2>) +
+      static_cast<double>(active3.capacity()) * sizeof(ActivePair<3>) +
+      static_cast<double>(midstep.capacity()) * sizeof(MidStep) +
+      static_cast<double>(trial_vt2.capacity()) * sizeof(TrialVelocity<2>) +
+      static_cast<double>(trial_vt3.capacity()) * sizeof(TrialVelocity<3>) +
       static_cast<double>(pair_atoms.capacity()) * sizeof(PairAtoms) +
       static_cast<double>(partial.capacity()) * sizeof(int);
   return Pair::memory_usage() + atoms + pairs;

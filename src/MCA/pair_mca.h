@@ -150,26 +150,50 @@ class PairMCA : public Pair {
   int rev_de;               // 1 if the final reverse communication carries de
 
   // pairs with a record, found by pass 0 and used by pass 1 (canonical orientation)
-  struct ActivePair {
+  // (D components of dx: a 2D record is 40 bytes, a 3D one 48; the loops stream them several
+  // times a step, and 8 bytes more per record cost 2-6% of the step, bench/README.md)
+  template <int D> struct ActivePair {
     double *h;       // history record
     int a, b;        // a = lower tag
     double r;        // distance
-    double dx[3];    // x_b - x_a
-    double rminv;    // reciprocal of the mid-step length rm (pass 0, real steps only)
+    double dx[D];    // x_b - x_a
+  };
+  // each pair's mid-step values of the step (volumetric_strain, real steps only) for the
+  // increments: a stream of their own, so that the active pairs are written once a step
+  struct MidStep {
+    double rminv;    // reciprocal of the mid-step length rm
     double sm;       // rm / (pa + pb): the contact arms' scale at mid-step
   };
-  std::vector<ActivePair> active;    // the first nactive entries are this step's pairs
+  std::vector<MidStep> midstep;
+  // the first nactive entries of the list of the dimension are this step's pairs
+  std::vector<ActivePair<2>> active2;
+  std::vector<ActivePair<3>> active3;
+  template <int D> std::vector<ActivePair<D>> &active()
+  {
+    if constexpr (D == 2)
+      return active2;
+    else
+      return active3;
+  }
   size_t nactive = 0;
   // each pair's contact-point tangential velocity and elongation increment of the step, for
   // the force loop's strain-increment tensor and the contact part's viscous traction, and
   // (staged step) for the correction pass, which remakes the trial force of the pairs it
   // changes; kept for every pair in the staged step or while the strain is wanted, else for
-  // the pairs with a contact part (the on-demand stress tensor uses them)
-  struct TrialVelocity {
-    double v[3];
+  // the pairs with a contact part (the on-demand stress tensor uses them); D components
+  template <int D> struct TrialVelocity {
+    double v[D];
     double dr;
   };
-  std::vector<TrialVelocity> trial_vt;
+  std::vector<TrialVelocity<2>> trial_vt2;
+  std::vector<TrialVelocity<3>> trial_vt3;
+  template <int D> std::vector<TrialVelocity<D>> &trial_vt()
+  {
+    if constexpr (D == 2)
+      return trial_vt2;
+    else
+      return trial_vt3;
+  }
   // staged step, written by the increment pass for the correction pass: each pair's automata
   // (a compact stream for its scan) and (fix mca/bond) the partly linked pairs
   // (0 < k_link < 1), ascending
@@ -179,6 +203,20 @@ class PairMCA : public Pair {
   std::vector<PairAtoms> pair_atoms;
   std::vector<int> partial;
   size_t npartial = 0;
+
+  // The per-atom arrays and constants the per-pair functions use, taken once per loop: the
+  // compiler cannot keep this->atom->... in registers across a pair's stores of doubles (it
+  // reloaded them for every pair), and flat rows (MCA_NS::Rows) need no row-pointer loads.
+  struct PairArrays {
+    MCA_NS::Rows<3> v, omega, f, torque;
+    MCA_NS::Rows<6> stress, de;
+    const double *radius, *invvol, *dtheta;
+    const int *type;
+    int nforced;    // a pair's force acts on the automata below this index: all with newton
+                    // on, the owned ones with newton off
+    double dt, face;
+  };
+  PairArrays pair_arrays() const;
 
   void allocate();
   void grow_scratch();
@@ -191,8 +229,9 @@ class PairMCA : public Pair {
   template <int D> void kinematic_pass(bool update_state);
   template <int D> void volumetric_strain();
   template <int D> void increment_pass();
-  template <int D> void increment_loop(bool staged);
-  template <int D, bool TENSOR> void force_loop(bool tally, bool strain);
+  template <int D> void prepare_increments(bool staged);
+  template <int D> void increment_loop(const PairArrays &A, bool staged);
+  template <int D, bool TENSOR> void force_loop(const PairArrays &A, bool tally, bool strain);
   void atom_stage();
   void mark_hot();
   template <int D> void force_pass(bool update_state);
@@ -220,27 +259,30 @@ class PairMCA : public Pair {
   int law_stride = 0;
   bool uniform_radius = false;
   // one pair (shared by the fused and staged passes)
-  template <int D> void increment_pair(const ActivePair &p, MCA_NS::PairKinematics &kin);
+  template <int D>
+  void increment_pair(const PairArrays &A, const ActivePair<D> &p, const MidStep &ms,
+                      MCA_NS::PairKinematics &kin);
   template <int D> void contact_law(double *h, double mu_ab);
   template <int D>
-  void traction_force(const ActivePair &p, const double *n, const double *vt, double *F) const;
+  void traction_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
+                      const double *vt, double *F) const;
   template <int D>
-  void add_strain(const ActivePair &p, const double *n, const TrialVelocity &tv, double qa,
-                  double qb);
-  template <int D> void plastic_correction(const ActivePair &p);
+  void add_strain(const PairArrays &A, const ActivePair<D> &p, const double *n,
+                  const TrialVelocity<D> &tv, double qa, double qb);
+  template <int D> void plastic_correction(const ActivePair<D> &p);
   template <int D, bool TENSOR = true>
-  void apply_pair_force(const ActivePair &p, const double *n, const double *F, double qa,
-                        double qb);
+  void apply_pair_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
+                        const double *F, double qa, double qb);
   template <int D>
-  void record_force(const ActivePair &p, const double *vt, double *n, double &qa, double &qb,
-                    double *F) const;
-  void store_tensor(int i, bool twod);
-  void count_pair(const ActivePair &p, double klink);
+  void record_force(const PairArrays &A, const ActivePair<D> &p, const double *vt, double *n,
+                    double &qa, double &qb, double *F) const;
+  template <int D> void count_pair(const ActivePair<D> &p, double klink);
+  template <int D> void count_pairs_of();
   void count_pairs();
   template <int D> void stress_from_pairs();
-  template <int D> void tally_pair_energy(const ActivePair &p);
-  double bond_kinetics(const ActivePair &p, int count) const;
-  template <int D> void set_link(const ActivePair &p, double k1);
+  template <int D> void tally_pair_energy(const ActivePair<D> &p);
+  template <int D> double bond_kinetics(const ActivePair<D> &p, int count) const;
+  template <int D> void set_link(const ActivePair<D> &p, double k1);
 };
 
 }    // namespace LAMMPS_NS
