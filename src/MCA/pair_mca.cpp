@@ -678,7 +678,7 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
   std::vector<ActivePair<D>> &active = this->active<D>();
   if (active.size() < maxpairs) active.resize(maxpairs + maxpairs / 8);
   ActivePair<D> *ap = active.data();
-  nactive = 0;
+  size_t na = 0;    // (a local count: the member would be stored and reloaded per pair)
 
   const double tol2 = (1.0 + link_tol) * (1.0 + link_tol);
 
@@ -726,7 +726,7 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
                      mat[MAX(type2mat[itype], type2mat[jtype])].name);
       }
       const double r = std::sqrt(rsq);
-      ActivePair<D> &p = ap[nactive++];
+      ActivePair<D> &p = ap[na++];
       p.h = h;
       p.a = a;
       p.b = b;
@@ -734,6 +734,7 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
       for (int d = 0; d < D; d++) p.dx[d] = dx[d];
     }
   }
+  nactive = na;
   if (update_state) volumetric_strain<D>();
   // in setup d theta is zero: nothing below changes the state
   if (force->newton_pair && update_state) {
