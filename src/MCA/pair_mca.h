@@ -168,13 +168,15 @@ class PairMCA : public Pair {
   // the first nactive entries of the list of the dimension are this step's pairs
   std::vector<ActivePair<2>> active2;
   std::vector<ActivePair<3>> active3;
-  template <int D> std::vector<ActivePair<D>> &active()
+  // of a member kept once per dimension (2D, 3D), the one of dimension D
+  template <int D, class T2, class T3> static auto &of_dim(T2 &two, T3 &three)
   {
     if constexpr (D == 2)
-      return active2;
+      return two;
     else
-      return active3;
+      return three;
   }
+  template <int D> std::vector<ActivePair<D>> &active() { return of_dim<D>(active2, active3); }
   size_t nactive = 0;
   // each pair's contact-point tangential velocity and elongation increment of the step, for
   // the force loop's strain-increment tensor and the contact part's viscous traction, and
@@ -189,10 +191,7 @@ class PairMCA : public Pair {
   std::vector<TrialVelocity<3>> trial_vt3;
   template <int D> std::vector<TrialVelocity<D>> &trial_vt()
   {
-    if constexpr (D == 2)
-      return trial_vt2;
-    else
-      return trial_vt3;
+    return of_dim<D>(trial_vt2, trial_vt3);
   }
   // staged step, written by the increment pass for the correction pass: each pair's automata
   // (a compact stream for its scan) and (fix mca/bond) the partly linked pairs
