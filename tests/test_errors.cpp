@@ -365,3 +365,32 @@ TEST(DataFile, write_data_without_links_is_silent)
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text.find("write_data keeps no pair history"), std::string::npos);
 }
+
+// a restart of an older pair mca format (format 1: history records with an orientation mark,
+// its pair section began with the packing, >= 0) is refused with the reason, not misread
+TEST(Restart, older_pair_format_is_a_clear_error)
+{
+  const std::string file = std::string(MCA_BINARY_DIR) + "/format.restart";
+  const std::string pair = "pair_style mca\npair_coeff * * " + elastic() + " NU33 NU33\n";
+  {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd(good_block + pair + run_deck + "\nwrite_restart " + file);
+  }
+  EXPECT_EQ(deck_error("read_restart " + file + "\n" + run_deck), "");
+  // the pair section: the style name "mca" with its terminating zero, then the format (-2)
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+  int format = -2;
+  const std::string key = std::string("mca", 4) + std::string(reinterpret_cast<char *>(&format), 4);
+  const size_t at = bytes.find(key);
+  ASSERT_NE(at, std::string::npos) << "no pair mca section of format 2 in " << file;
+  ASSERT_EQ(bytes.find(key, at + 1), std::string::npos);
+  format = 0;    // as format 1 began: the packing (AUTO)
+  bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
+  std::ofstream(file, std::ios::binary) << bytes;
+  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 1",
+               "reads format 2 only");
+}

@@ -13,7 +13,7 @@
      increment_pass(): increment_loop(), then force_loop() with the trial tensor (7)
              (reverse comm)
      atom_stage(): radial return (8) by the fix per automaton, M, sigma_mean (and the
-             bond values) to ghosts; mark_hot(): the automata whose pairs may change
+             bond values) to ghosts; hot_atom(): the automata whose pairs may change
      correction_pass(): plastic correction and bond kinetics of the pairs that may
              change; the force correction of those they changed; the final tensor
              (reverse comm)
@@ -56,6 +56,7 @@ constexpr double SAFE_DT_FRACTION = 0.25;    // warn above this fraction of d/c_
 constexpr double BIG_SIZE = 1.0e300;
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
 const char *const STORE_ID = "MCA_ATOM";
+constexpr int RESTART_FORMAT = 2;    // write_restart
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -68,7 +69,10 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   manybody_flag = 1;
   no_virial_fdotr_compute = 1;
   beyond_contact = 1;    // keep the history of stretched links across rebuilds
-  comm_forward = 11;     // with fix mca/bond: M, mean stress, tensor, its sigma_eq, d eps_eq, dw
+  // the records are canonical (a = lower tag) whichever atom's list holds them: FixNeighHistory
+  // hands a record to the other atom through transfer_history, a verbatim copy
+  nondefault_history_transfer = 1;
+  comm_forward = 11;    // with fix mca/bond: M, mean stress, tensor, its sigma_eq, d eps_eq, dw
   comm_reverse = 16;
 
   packing = Packing::AUTO;
@@ -629,17 +633,6 @@ template <int D> void PairMCA::step(bool update_state, bool staged)
 }
 
 /* ----------------------------------------------------------------------
-   Record of one pair in canonical orientation (a = lower tag). FixNeighHistory
-   negates a record when it hands it to the other atom; H_MARK undoes that.
-------------------------------------------------------------------------- */
-
-template <int D> static inline void canonical_record(double *h)
-{
-  if (h[PairMCA::H_MARK] < 0.0)
-    for (int k = 0; k < PairMCA::nhistory<D>(); k++) h[k] = -h[k];
-}
-
-/* ----------------------------------------------------------------------
    contact point (spec section 4): q = d/2 (1 + eps) from the strain split, scaled so
    that q_a + q_b = r exactly (the torques then conserve angular momentum)
 ------------------------------------------------------------------------- */
@@ -685,24 +678,29 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int itype = type[i];
-    int *jlist = list->firstneigh[i];
+    const bool rigid_i = rigid[itype];
+    const tagint tag_i = tag[i];
+    const double xi[3] = {x[i][0], x[i][1], D == 3 ? x[i][2] : 0.0};
+    const double radius_i = radius[i];
+    const double *cutsq_i = cutsq[itype];
+    const int *jlist = list->firstneigh[i];
     int *touch = firsttouch[i];
     double *allhist = firsthist[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+    const int jnum = list->numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
-      if (rigid[itype] && rigid[jtype]) continue;    // tool-tool pairs carry nothing
+      if (rigid_i && rigid[jtype]) continue;    // tool-tool pairs carry nothing
       double *h = &allhist[nhistory<D>() * jj];
-      const bool flip = tag[i] > tag[j];
-      const int a = flip ? j : i, b = flip ? i : j;
-      const double dx[3] = {x[b][0] - x[a][0], x[b][1] - x[a][1], D == 3 ? x[b][2] - x[a][2] : 0.0};
-      const double rsq = dot<D>(dx, dx);
-      const double r0 = radius[a] + radius[b];
+      const bool flip = tag_i > tag[j];
+      // dx = x_b - x_a from x_j - x_i (a - b = -(b - a) exactly): no selected addresses
+      const double dij[3] = {x[j][0] - xi[0], x[j][1] - xi[1], D == 3 ? x[j][2] - xi[2] : 0.0};
+      const double rsq = dot<D>(dij, dij);
+      const double r0 = radius_i + radius[j];
 
       if (touch[jj]) {
-        canonical_record<D>(h);
         const double klink = h[H_KLINK];
-        const bool gone = (klink == 0.0) ? (rsq >= r0 * r0) : (rsq >= cutsq[itype][jtype]);
+        const bool gone = (klink == 0.0) ? (rsq >= r0 * r0) : (rsq >= cutsq_i[jtype]);
         if (gone) {    // contact separated, or link stretched out of range
           touch[jj] = 0;
           for (int k = 0; k < nhistory<D>(); k++) h[k] = 0.0;
@@ -713,7 +711,6 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
         const bool linkable = !links_made && (itype == jtype || linkinit[itype][jtype]);
         if (!linkable && rsq >= r0 * r0) continue;
         for (int k = 0; k < nhistory<D>(); k++) h[k] = 0.0;
-        h[H_MARK] = 1.0;
         h[H_KLINK] = linkable ? 1.0 : 0.0;
         // stress-free start in the current geometry: q_a + q_b = r
         h[H_EPSA] = h[H_EPSB] = std::sqrt(rsq) / r0 - 1.0;
@@ -722,16 +719,17 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
           error->one(FLERR,
                      "Pair style mca: automata {} and {} touch, but the material file has no "
                      "interface block {} {}",
-                     tag[a], tag[b], mat[MIN(type2mat[itype], type2mat[jtype])].name,
+                     MIN(tag_i, tag[j]), MAX(tag_i, tag[j]),
+                     mat[MIN(type2mat[itype], type2mat[jtype])].name,
                      mat[MAX(type2mat[itype], type2mat[jtype])].name);
       }
       const double r = std::sqrt(rsq);
       ActivePair<D> &p = ap[na++];
       p.h = h;
-      p.a = a;
-      p.b = b;
+      p.a = flip ? j : i;
+      p.b = flip ? i : j;
       p.r = r;
-      for (int d = 0; d < D; d++) p.dx[d] = dx[d];
+      for (int d = 0; d < D; d++) p.dx[d] = flip ? -dij[d] : dij[d];
     }
   }
   nactive = na;
@@ -1254,6 +1252,21 @@ template <int D, bool TENSOR> void PairMCA::force_loop(const PairArrays &A, bool
 }
 
 /* ----------------------------------------------------------------------
+   owned and ghost automata whose pairs the correction pass must visit: those that yielded
+   (M != 1: the plastic correction (8)), and with fix mca/bond those with plastic work this
+   step (bonding (10)-(12) needs dw_a + dw_b > 0) or for which a fully linked pair may meet
+   the fracture test (9) (FixMCABond::may_break). The partly linked pairs (0 < k_link < 1:
+   their ligament stress is the tensor / k_link) are visited anyway, from their list. Any
+   other pair keeps its trial state exactly in the correction pass.
+------------------------------------------------------------------------- */
+
+inline bool PairMCA::hot_atom(int i) const
+{
+  return (Mfac[i] != 1.0) ||
+      (fix_bond && (dwv[i] != 0.0 || fix_bond->may_break(atom->type[i], tseq[i], smean[i])));
+}
+
+/* ----------------------------------------------------------------------
    staged step 3 (spec section 3): per automaton, the trial tensor with the 2D
    plane-strain sigma_zz, the radial return (fix mca/plasticity) on a copy, then the
    correction factors and mean stresses to the ghosts. The trial sums stay in stress:
@@ -1273,6 +1286,7 @@ void PairMCA::atom_stage()
   const int *type = atom->type;
   const int twod = (domain->dimension == 2);
   if (fix_plastic) fix_plastic->begin_return();
+  nhot = 0;
   // in blocks of automata: first the trial tensors and their von Mises stresses (and the
   // equivalent strain increments), in a loop of their own (a short body: the processor
   // overlaps the square roots of many automata), then the return; the block's rows stay
@@ -1298,6 +1312,8 @@ void PairMCA::atom_stage()
       smean[i] = tensor_mean(ti);    // the return keeps the mean
       if (twod) si[S_SIGMA + 2] = ti[2];
       if (fix_bond) dwv[i] = si[S_DW];
+      hot[i] = hot_atom(i);
+      nhot += hot[i];
     }
   }
   // the ghosts' trial sums are in their owners now; the ghosts collect the corrections
@@ -1305,26 +1321,8 @@ void PairMCA::atom_stage()
     for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
   comm_stage = FWD_PLASTIC;
   comm->forward_comm(this, fix_bond ? 11 : 2);
-  mark_hot();
-}
-
-/* ----------------------------------------------------------------------
-   owned and ghost automata whose pairs the correction pass must visit: those that yielded
-   (M != 1: the plastic correction (8)), and with fix mca/bond those with plastic work this
-   step (bonding (10)-(12) needs dw_a + dw_b > 0) or for which a fully linked pair may meet
-   the fracture test (9) (FixMCABond::may_break). The partly linked pairs (0 < k_link < 1:
-   their ligament stress is the tensor / k_link) are visited anyway, from their list. Any
-   other pair keeps its trial state exactly in the correction pass.
-------------------------------------------------------------------------- */
-
-void PairMCA::mark_hot()
-{
-  const int nall = atom->nlocal + atom->nghost;
-  const int *type = atom->type;
-  nhot = 0;
-  for (int i = 0; i < nall; i++) {
-    hot[i] = (Mfac[i] != 1.0) ||
-        (fix_bond && (dwv[i] != 0.0 || fix_bond->may_break(type[i], tseq[i], smean[i])));
+  for (int i = nlocal; i < nall; i++) {
+    hot[i] = hot_atom(i);
     nhot += hot[i];
   }
 }
@@ -1368,7 +1366,7 @@ template <int D> void PairMCA::correction_pass()
   size_t next_partial = 0;
   for (size_t k = 0; k < np; k++) {
     // the pairs of automata that are not hot, unless partly linked, keep their trial state
-    // exactly (mark_hot, FixMCABond::may_break): only their energy is tallied
+    // exactly (hot_atom, FixMCABond::may_break): only their energy is tallied
     const bool part = (next_partial < npartial && partial[next_partial] == static_cast<int>(k));
     next_partial += part;
     if (!part && !hot[pair_atoms[k].a] && !hot[pair_atoms[k].b]) {
@@ -1581,8 +1579,10 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
 }
 
 /* ----------------------------------------------------------------------
-   restart: settings, the materials (as material-file text, exact to 17 digits),
-   the type map. Per-pair history and per-automaton state are in the fixes.
+   restart: the format, settings, the materials (as material-file text, exact to 17
+   digits), the type map. Per-pair history and per-automaton state are in the fixes.
+   Format 2 (written as -2, where format 1 began with the packing, >= 0): history records of
+   6 (2D) / 10 (3D) values, without format 1's orientation mark.
 ------------------------------------------------------------------------- */
 
 static std::string material_text(const std::vector<Material> &mat,
@@ -1621,9 +1621,9 @@ static std::string material_text(const std::vector<Material> &mat,
 
 void PairMCA::write_restart(FILE *fp)
 {
-  int ip[3] = {static_cast<int>(packing), links_made, atom->ntypes};
+  int ip[4] = {-RESTART_FORMAT, static_cast<int>(packing), links_made, atom->ntypes};
   double dp[4] = {mass_scale, link_tol, cutoff_factor, static_cast<double>(natoms_linked)};
-  fwrite(ip, sizeof(int), 3, fp);
+  fwrite(ip, sizeof(int), 4, fp);
   fwrite(dp, sizeof(double), 4, fp);
   const std::string text = material_text(mat, ifc, has_ifc);
   int n = static_cast<int>(text.size());
@@ -1641,6 +1641,15 @@ void PairMCA::read_restart(FILE *fp)
 {
   allocate();
   const int me = comm->me;
+  int format = 0;
+  if (me == 0) utils::sfread(FLERR, &format, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&format, 1, MPI_INT, 0, world);
+  if (format != -RESTART_FORMAT)
+    error->all(FLERR,
+               "Pair style mca: the restart file has pair mca restart format {} (this version "
+               "reads format {} only: its history records have no orientation mark); start from "
+               "the data file, or continue with the version that wrote the restart",
+               format >= 0 ? 1 : -format, RESTART_FORMAT);
   int ip[3] = {0, 0, 0};
   double dp[4] = {0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
@@ -1682,6 +1691,17 @@ void PairMCA::read_restart(FILE *fp)
       }
   for (int t = 1; t <= atom->ntypes; t++) type2mat[t] = file.find_material(read_string());
   set_type_parameters();
+}
+
+/* ----------------------------------------------------------------------
+   FixNeighHistory hands a pair's record to the other atom's list: the record is canonical
+   (a = lower tag) for both, so it is copied as it is (no negation)
+------------------------------------------------------------------------- */
+
+void PairMCA::transfer_history(double *source, double *target, int /*itype*/, int /*jtype*/)
+{
+  const int n = domain->dimension == 2 ? nhistory<2>() : nhistory<3>();
+  for (int k = 0; k < n; k++) target[k] = source[k];
 }
 
 /* ---------------------------------------------------------------------- */

@@ -26,16 +26,16 @@ namespace LAMMPS_NS {
 
 class PairMCA : public Pair {
  public:
-  // per-pair history record (one per half-list pair, canonical orientation: a = lower tag);
-  // 7 values in 2D, 11 in 3D (the tangential tractions have 1 or 3 components)
+  // per-pair history record (one per half-list pair, canonical orientation: a = lower tag,
+  // whichever atom's list holds it: transfer_history copies it verbatim); 6 values in 2D, 10
+  // in 3D (the tangential tractions have 1 or 3 components)
   enum History {
-    H_MARK = 0,    // +1 as written; -1 after FixNeighHistory's negating transfer
-    H_SIGMA,       // normal specific force (Pa), tension > 0
-    H_KLINK,       // link fraction k_link in [0,1]
-    H_EPSA,        // accumulated strain share of a: q_a = d_a/2 (1 + eps_a)
-    H_EPSB,        // accumulated strain share of b
-    H_TAUL         // tangential traction of the linked part on a (Pa), 3 components; 2D: one
-                   // value, the component along t = z x n. Then the contact part's, h_tauc<D>
+    H_SIGMA = 0,    // normal specific force (Pa), tension > 0
+    H_KLINK,        // link fraction k_link in [0,1]
+    H_EPSA,         // accumulated strain share of a: q_a = d_a/2 (1 + eps_a)
+    H_EPSB,         // accumulated strain share of b
+    H_TAUL          // tangential traction of the linked part on a (Pa), 3 components; 2D: one
+                    // value, the component along t = z x n. Then the contact part's, h_tauc<D>
   };
   template <int D> static constexpr int h_tauc() { return H_TAUL + (D == 2 ? 1 : 3); }
   template <int D> static constexpr int nhistory() { return H_TAUL + 2 * (D == 2 ? 1 : 3); }
@@ -66,6 +66,7 @@ class PairMCA : public Pair {
   double init_one(int, int) override;
   void write_restart(FILE *) override;
   void read_restart(FILE *) override;
+  void transfer_history(double *, double *, int, int) override;
   int pack_forward_comm(int, int *, double *, int, int *) override;
   void unpack_forward_comm(int, int, double *) override;
   int pack_reverse_comm(int, int, double *) override;
@@ -139,7 +140,7 @@ class PairMCA : public Pair {
   double *dwv;           // plastic work increment of this step (fix mca/bond)
   double *tseq;          // von Mises stress of tens (fix mca/bond)
   unsigned char *hot;    // 1 if the automaton's pairs may change in the correction pass
-                         // (mark_hot)
+                         // (hot_atom)
   int nhot;              // owned and ghost automata with hot set
   int comm_stage;
   int fwd_theta;            // 1 if FWD_THETA carries theta too (energy steps)
@@ -232,7 +233,7 @@ class PairMCA : public Pair {
   template <int D> void increment_loop(const PairArrays &A, bool staged);
   template <int D, bool TENSOR> void force_loop(const PairArrays &A, bool tally, bool strain);
   void atom_stage();
-  void mark_hot();
+  bool hot_atom(int i) const;
   template <int D> void force_pass(bool update_state);
   template <int D> void correction_pass();
   void zero_sums(bool with_tensor, bool with_strain);
