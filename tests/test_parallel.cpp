@@ -37,8 +37,8 @@ std::string deck(int dim, bool newton, bool plastic = false, bool bond = false,
            : plastic ? "/tests/data/plastic.mca BILIN BILIN\nfix pl all mca/plasticity\n"
                      : "/tests/data/elastic.mca NU33 NU33\n") +
       "fix 1 all nve/sphere\ntimestep 1.0e-8\n"
-      "variable vx atom " + num(drift) + "+0.4*sin(id*0.7)" +
-      std::string(bond ? "+2.0e4*(y-${ymid})" : "") +
+      "variable vx atom " +
+      num(drift) + "+0.4*sin(id*0.7)" + std::string(bond ? "+2.0e4*(y-${ymid})" : "") +
       "\n"
       "variable vy atom " +
       std::string(bond          ? "-80.0"
@@ -236,43 +236,43 @@ TEST_P(Parallel, V10_restart_equals_continuous_run)
                     " restart np " + std::to_string(n));
 }
 
+INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13, 22, 23));
+
 // Per-pair state survives the neighbour-list rebuilds: the records are canonical (a = lower
 // tag) whichever atom's list holds them (PairMCA::transfer_history). Galilean invariance: the
 // plastic + bonds deck riding on a uniform drift of 1000 m/s (records handed between the
 // atoms' lists and across the periodic boundary at the rebuilds of every few steps) gives
 // the state of the same deck without drift (rebuilds seldom): stresses, plastic state and
 // link counts, velocities less the drift, positions less the drift's displacement.
-TEST_P(Parallel, pair_state_survives_list_rebuilds_galilean_invariance)
+TEST(ListRebuilds, pair_state_survives_galilean_invariance)
 {
-  const int dim = GetParam() % 10;
-  if (GetParam() < 20) GTEST_SKIP() << "the plastic + bonds decks cover the records";
-  const double drift = 1000.0, t = NSTEPS * 1.0e-8;
-  State moving, still;
-  double lx = 0.0, nbuild[2] = {0.0, 0.0};
-  on_ranks(1, [&](MPI_Comm comm) {
-    for (int k = 0; k < 2; k++) {
-      Sim sim(comm);
-      sim.cmd(deck(dim, true, true, true, k ? 0.0 : drift) + "run " + std::to_string(NSTEPS));
-      (k ? still : moving) = snapshot(sim);
-      lx = sim.eval("lx");
-      nbuild[k] = static_cast<double>(lammps_get_thermo(sim.lmp, "nbuild"));
+  for (int dim : {2, 3}) {
+    const double drift = 1000.0, t = NSTEPS * 1.0e-8;
+    State moving, still;
+    double lx = 0.0, nbuild[2] = {0.0, 0.0};
+    on_ranks(1, [&](MPI_Comm comm) {
+      for (int k = 0; k < 2; k++) {
+        Sim sim(comm);
+        sim.cmd(deck(dim, true, true, true, k ? 0.0 : drift) + "run " + std::to_string(NSTEPS));
+        (k ? still : moving) = snapshot(sim);
+        lx = sim.eval("lx");
+        nbuild[k] = static_cast<double>(lammps_get_thermo(sim.lmp, "nbuild"));
+      }
+    });
+    if (world_rank() != 0) continue;
+    std::printf("[ %dD ] list builds: %.0f with drift, %.0f without\n", dim, nbuild[0], nbuild[1]);
+    EXPECT_GT(nbuild[0], 5.0 * std::max(nbuild[1], 1.0));    // 60 vs 9 in 2D, 60 vs 5 in 3D
+    ASSERT_EQ(moving.x.size(), still.x.size());
+    for (size_t k = 0; k < moving.x.size(); k += 3) {
+      // x periodic: the drift's displacement less whole box lengths
+      const double sx = moving.x[k] - still.x[k] - drift * t;
+      moving.x[k] = still.x[k] + sx - lx * std::nearbyint(sx / lx);
+      moving.v[k] -= drift;
     }
-  });
-  if (world_rank() != 0) return;
-  std::printf("[ %dD ] list builds: %.0f with drift, %.0f without\n", dim, nbuild[0], nbuild[1]);
-  EXPECT_GT(nbuild[0], 5.0 * std::max(nbuild[1], 1.0));    // 60 vs 9 in 2D, 60 vs 5 in 3D
-  ASSERT_EQ(moving.x.size(), still.x.size());
-  for (size_t k = 0; k < moving.x.size(); k += 3) {
-    // x periodic: the drift's displacement less whole box lengths
-    const double sx = moving.x[k] - still.x[k] - drift * t;
-    moving.x[k] = still.x[k] + sx - lx * std::nearbyint(sx / lx);
-    moving.v[k] -= drift;
+    // round-off of positions ~1e-2 m shifted by 3 mm and of the relative velocities
+    expect_same(still, moving, std::to_string(dim) + "D bonds, drift 1000 m/s vs none");
   }
-  // round-off of positions ~1e-2 m shifted by 3 mm and of the relative velocities
-  expect_same(still, moving, std::to_string(dim) + "D bonds, drift 1000 m/s vs none");
 }
-
-INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13, 22, 23));
 
 // the quick FSW deck (examples/fsw/in.fsw), shortened: stages 1-2 of 1 and 0.5 wave
 // transits and a 0.1 mm weld; 1, 2 and 4 ranks, newton on and off, give the same link

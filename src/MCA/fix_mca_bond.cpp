@@ -5,7 +5,7 @@
    The fix holds the fracture and bonding parameters per type pair and the
    global output; pair mca calls kinetics() in its correction pass, after the
    plastic correction (spec section 3, step 4), for every pair that may change
-   (may_break(), PairMCA::hot_atom()).
+   (may_break(), PairMCA::mark_hot()).
 ------------------------------------------------------------------------- */
 
 #include "fix_mca_bond.h"

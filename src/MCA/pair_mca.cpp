@@ -13,7 +13,7 @@
      increment_pass(): increment_loop(), then force_loop() with the trial tensor (7)
              (reverse comm)
      atom_stage(): radial return (8) by the fix per automaton, M, sigma_mean (and the
-             bond values) to ghosts; hot_atom(): the automata whose pairs may change
+             bond values) to ghosts; mark_hot(): the automata whose pairs may change
      correction_pass(): plastic correction and bond kinetics of the pairs that may
              change; the force correction of those they changed; the final tensor
              (reverse comm)
@@ -1260,10 +1260,11 @@ template <int D, bool TENSOR> void PairMCA::force_loop(const PairArrays &A, bool
    other pair keeps its trial state exactly in the correction pass.
 ------------------------------------------------------------------------- */
 
-inline bool PairMCA::hot_atom(int i) const
+inline void PairMCA::mark_hot(int i)
 {
-  return (Mfac[i] != 1.0) ||
+  hot[i] = (Mfac[i] != 1.0) ||
       (fix_bond && (dwv[i] != 0.0 || fix_bond->may_break(atom->type[i], tseq[i], smean[i])));
+  nhot += hot[i];
 }
 
 /* ----------------------------------------------------------------------
@@ -1312,8 +1313,7 @@ void PairMCA::atom_stage()
       smean[i] = tensor_mean(ti);    // the return keeps the mean
       if (twod) si[S_SIGMA + 2] = ti[2];
       if (fix_bond) dwv[i] = si[S_DW];
-      hot[i] = hot_atom(i);
-      nhot += hot[i];
+      mark_hot(i);
     }
   }
   // the ghosts' trial sums are in their owners now; the ghosts collect the corrections
@@ -1321,10 +1321,7 @@ void PairMCA::atom_stage()
     for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
   comm_stage = FWD_PLASTIC;
   comm->forward_comm(this, fix_bond ? 11 : 2);
-  for (int i = nlocal; i < nall; i++) {
-    hot[i] = hot_atom(i);
-    nhot += hot[i];
-  }
+  for (int i = nlocal; i < nall; i++) mark_hot(i);
 }
 
 /* ----------------------------------------------------------------------
@@ -1366,7 +1363,7 @@ template <int D> void PairMCA::correction_pass()
   size_t next_partial = 0;
   for (size_t k = 0; k < np; k++) {
     // the pairs of automata that are not hot, unless partly linked, keep their trial state
-    // exactly (hot_atom, FixMCABond::may_break): only their energy is tallied
+    // exactly (mark_hot, FixMCABond::may_break): only their energy is tallied
     const bool part = (next_partial < npartial && partial[next_partial] == static_cast<int>(k));
     next_partial += part;
     if (!part && !hot[pair_atoms[k].a] && !hot[pair_atoms[k].b]) {

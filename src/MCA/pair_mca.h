@@ -140,7 +140,7 @@ class PairMCA : public Pair {
   double *dwv;           // plastic work increment of this step (fix mca/bond)
   double *tseq;          // von Mises stress of tens (fix mca/bond)
   unsigned char *hot;    // 1 if the automaton's pairs may change in the correction pass
-                         // (hot_atom)
+                         // (mark_hot)
   int nhot;              // owned and ghost automata with hot set
   int comm_stage;
   int fwd_theta;            // 1 if FWD_THETA carries theta too (energy steps)
@@ -233,7 +233,7 @@ class PairMCA : public Pair {
   template <int D> void increment_loop(const PairArrays &A, bool staged);
   template <int D, bool TENSOR> void force_loop(const PairArrays &A, bool tally, bool strain);
   void atom_stage();
-  bool hot_atom(int i) const;
+  void mark_hot(int i);
   template <int D> void force_pass(bool update_state);
   template <int D> void correction_pass();
   void zero_sums(bool with_tensor, bool with_strain);
