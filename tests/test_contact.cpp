@@ -123,6 +123,50 @@ TEST(Tangential, kernel_rigid_motion_gives_no_increment)
   EXPECT_NEAR(std::sqrt(dot<3>(k.dl, k.dl)), scale, 1e-6 * scale);
 }
 
+// eq. (6), 3D: the tangential traction is put back in the contact plane with its magnitude
+// and turned about n by atan(twist). The factors' series (sqrt1p, rsqrt1p, used where their
+// arguments are below 1e-6) agree with the functions to the rounding of a double.
+TEST(Tangential, kernel_rotation_keeps_magnitude_and_turns_by_the_twist)
+{
+  using namespace LAMMPS_NS::MCA_NS;
+  for (double x : {0.0, 1e-12, 3e-9, 2e-7, 9.99e-7, 1e-6, 1.01e-6, 1e-4, 0.3, 40.0}) {
+    EXPECT_LE(std::fabs(sqrt1p(x) / std::sqrt(1.0 + x) - 1.0), 2.3e-16) << x;
+    EXPECT_LE(std::fabs(rsqrt1p(x) * std::sqrt(1.0 + x) - 1.0), 2.3e-16) << x;
+  }
+  const double m = std::sqrt(0.36 + 0.64);
+  const double n[3] = {0.6 / m, 0.0, 0.8 / m};
+  // small and large normal components (the series and the exact factor), with and without
+  // a twist, and a small tau far out of the plane
+  const double cases[][4] = {{3.0e6, -1.0e6, -2.25e6 + 40.0, 2e-5},
+                             {3.0e6, -1.0e6, -2.25e6 + 40.0, 0.0},
+                             {3.0e6, 2.0e6, 1.0e6, 0.05},
+                             {1.0e-3, 0.0, 2.0e-3, 1e-3}};
+  for (const auto &c : cases) {
+    double tau[3] = {c[0], c[1], c[2]};
+    const double twist = c[3];
+    const double t0 = std::sqrt(dot<3>(tau, tau));
+    const double tn = dot<3>(tau, n);
+    double tp[3];
+    for (int d = 0; d < 3; d++) tp[d] = tau[d] - tn * n[d];
+    const double tpl = std::sqrt(dot<3>(tp, tp));
+    rotate_tangential<3>(tau, n, twist);
+    const double t1 = std::sqrt(dot<3>(tau, tau));
+    EXPECT_NEAR(t1 / t0, 1.0, 1e-15) << c[0];
+    EXPECT_LE(std::fabs(dot<3>(tau, n)), 1e-15 * t0) << c[0];
+    // turned from the projection by atan(twist) about n
+    const double cosang = dot<3>(tau, tp) / (t1 * tpl);
+    const double nxtp[3] = {n[1] * tp[2] - n[2] * tp[1], n[2] * tp[0] - n[0] * tp[2],
+                            n[0] * tp[1] - n[1] * tp[0]};
+    const double sinang = dot<3>(tau, nxtp) / (t1 * tpl);
+    EXPECT_NEAR(cosang, 1.0 / std::sqrt(1.0 + twist * twist), 1e-15) << c[0];
+    EXPECT_NEAR(sinang, twist / std::sqrt(1.0 + twist * twist), 1e-15) << c[0];
+  }
+  // along n: nothing in the plane to keep
+  double tau[3] = {1.5 * n[0], 0.0, 1.5 * n[2]};
+  rotate_tangential<3>(tau, n, 1e-3);
+  EXPECT_LE(std::sqrt(dot<3>(tau, tau)), 1e-15);
+}
+
 // A block set spinning as a rigid body: its interior automata stay unloaded in shear (the
 // tangential law adds nothing; the block only expands at second order, as it has no
 // centripetal force), while the same speeds as a shear flow load them.

@@ -336,6 +336,32 @@ TEST(Porosity, crack_content_of_a_joint)
   EXPECT_EQ(cb, 0.0);
 }
 
+// a region (inside the box) without automata of the group is all void, as a tunnel behind the
+// tool can be: void fraction 1, no automata, no crack content; a warning, not an error, so
+// that a weld's measurement at its end does not fail on a void trace
+TEST(Porosity, region_without_automata_is_all_void)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(hex_block_2d(8, 8, D, "f f p") +
+          "region right block 0.0041 INF INF INF INF INF units box\ndelete_atoms region right\n"
+          "pair_style mca packing hex\npair_coeff * * " +
+          potential("duralumin.mca") +
+          " D16T D16T\n"
+          "region far block 0.005 0.007 0.001 0.003 INF INF units box\n"
+          "region half block 0.001 0.003 0.001 0.003 INF INF units box\n"
+          "compute pf all mca/porosity region far\ncompute ph all mca/porosity region half\n"
+          "thermo_style custom step c_pf[1] c_pf[2] c_pf[3] c_ph[1] c_ph[3]\nrun 0");
+  std::printf("[ porosity ] region without automata: void fraction %g, crack content %g, %g "
+              "automata; inside the block %g, %g automata\n",
+              sim.eval("c_pf[1]"), sim.eval("c_pf[2]"), sim.eval("c_pf[3]"), sim.eval("c_ph[1]"),
+              sim.eval("c_ph[3]"));
+  EXPECT_EQ(sim.eval("c_pf[1]"), 1.0);
+  EXPECT_EQ(sim.eval("c_pf[2]"), 0.0);
+  EXPECT_EQ(sim.eval("c_pf[3]"), 0.0);
+  EXPECT_LT(sim.eval("c_ph[1]"), 0.05);    // the same compute inside the block finds it solid
+  EXPECT_GT(sim.eval("c_ph[3]"), 0.0);
+}
+
 // bad input: fix rigid-tool and compute mca/porosity
 TEST(BadInput, rigid_tool_and_porosity)
 {
@@ -376,8 +402,6 @@ TEST(BadInput, rigid_tool_and_porosity)
            "region flat block 0.001 0.001 0 0.003 INF INF units box\n"
            "compute p all mca/porosity region flat\nthermo_style custom step c_p[1]\nrun 0",
        "holds no sample point"},
-      {half + "compute p all mca/porosity region far\nthermo_style custom step c_p[1]\nrun 0",
-       "holds no automata"},
   };
   for (const auto &c : cases) {
     Sim sim(MPI_COMM_SELF);

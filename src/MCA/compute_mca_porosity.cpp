@@ -12,6 +12,7 @@
 #include "compute_mca_porosity.h"
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
@@ -32,7 +33,7 @@ static constexpr double BIG = 1.0e300;
 /* ---------------------------------------------------------------------- */
 
 ComputeMCAPorosity::ComputeMCAPorosity(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), region(nullptr), pair(nullptr), h(0.0), h_given(0)
+    Compute(lmp, narg, arg), region(nullptr), pair(nullptr), h(0.0), h_given(0), warned_empty(0)
 {
   if (narg < 5 || strcmp(arg[3], "region") != 0)
     error->all(FLERR,
@@ -210,9 +211,14 @@ void ComputeMCAPorosity::compute_vector()
                "Compute mca/porosity {}: region {} holds no sample point (zero volume, or "
                "smaller than the resolution h = {} m)",
                id, region_id, h);
-  if (all[2] == 0.0)
-    error->all(FLERR, "Compute mca/porosity {}: region {} holds no automata of group {}", id,
-               region_id, group->names[igroup]);
+  // no automaton of the group in the region: all void, a state a weld can reach (a tunnel
+  // behind the tool); said once, as it may also be a misplaced region or a wrong group
+  if (all[2] == 0.0 && !warned_empty && comm->me == 0)
+    error->warning(FLERR,
+                   "Compute mca/porosity {}: region {} holds no automata of group {} at step "
+                   "{}: void fraction {} (check the region and the group if that is not meant)",
+                   id, region_id, group->names[igroup], update->ntimestep, all[0] / all[1]);
+  if (all[2] == 0.0) warned_empty = 1;
   vector[0] = all[0] / all[1];
   vector[1] = (all[4] > 0.0) ? all[3] / all[4] : 0.0;
   vector[2] = all[2];

@@ -32,6 +32,7 @@ class ComputeMCAPorosity : public Compute {
   class PairMCA *pair;
   double h;    // sample spacing (m); 0 until set (default 0.2 x smallest size)
   int h_given;
+  int warned_empty;    // 1 once the region was found without automata of the group
   std::vector<int> bin_head, bin_next;           // automata binned by the largest covering radius
   void sample(double &nvoid, double &ntotal);    // this rank's void and all sample points
 };

@@ -58,27 +58,23 @@ namespace MCA_NS {
   // so (v_b - v_a) dt is the exact central difference of the relative displacement; it is
   // projected on the mid-step normal n_mid (x_b - x_a - dt/2 (v_b - v_a)), with the contact
   // arms scaled to the mid-step distance. Then a pair moving rigidly over the step
-  // (w_a = w_b = w, v_b - v_a = w x r_mid) gets dr = 0 and dl = 0 exactly.
+  // (w_a = w_b = w, v_b - v_a = w x r_mid) gets dr = 0 and dl = 0 (to round-off).
   // |x_mid| is taken to first order; n_mid and the arms use the same value, so the
-  // rigid-motion identities hold exactly (|n_mid| = 1 + O(dt^2)).
+  // rigid-motion identities hold (|n_mid| = 1 + O(dt^2)).
+  // The pair geometry is n = (x_b - x_a) / r, the unit vector a -> b at the end of the step,
+  // and r = |x_b - x_a|: the pass that finds the pairs makes n once (one division per pair
+  // and step), the later loops take x_b - x_a as r n.
   template <int D>
-  inline double mid_step_length(const double *dx, double r, const double *dv, double dt)
+  inline double mid_step_length(const double *n, double r, const double *dv, double dt)
   {
-    return r - 0.5 * dt * dot<D>(dv, dx) / r;
+    return r - 0.5 * dt * dot<D>(dv, n);
   }
   template <int D>
-  inline void mid_step_direction(const double *dx, const double *dv, double dt, double rminv,
-                                 double *nm)
+  inline void mid_step_direction(const double *n, double r, const double *dv, double dt,
+                                 double rminv, double *nm)
   {
-    for (int d = 0; d < D; ++d) nm[d] = (dx[d] - 0.5 * dt * dv[d]) * rminv;
+    for (int d = 0; d < D; ++d) nm[d] = (n[d] * r - 0.5 * dt * dv[d]) * rminv;
     if (D == 2) nm[2] = 0.0;
-  }
-  template <int D>
-  inline double mid_step_normal(const double *dx, double r, const double *dv, double dt, double *nm)
-  {
-    const double rm = mid_step_length<D>(dx, r, dv, dt);
-    mid_step_direction<D>(dx, dv, dt, 1.0 / rm, nm);
-    return rm;
   }
 
   // unit vector a -> b at the end of the step, dx = x_b - x_a, r = |dx|
@@ -91,32 +87,32 @@ namespace MCA_NS {
   // eq. (5): elongation increment dr = (v_b - v_a).n_mid dt (the kinematic pass needs no more);
   // also gives the mid-step length rm and 1/rm, which pair_kinematics_mid reuses
   template <int D>
-  inline double elongation(const double *dx, double r, const double *va, const double *vb,
-                           double dt, double &rm, double &rminv)
+  inline double elongation(const double *n, double r, const double *va, const double *vb, double dt,
+                           double &rm, double &rminv)
   {
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     double nm[3];
-    rm = mid_step_length<D>(dx, r, dv, dt);
+    rm = mid_step_length<D>(n, r, dv, dt);
     rminv = 1.0 / rm;
-    mid_step_direction<D>(dx, dv, dt, rminv, nm);
+    mid_step_direction<D>(n, r, dv, dt, rminv, nm);
     return dot<D>(dv, nm) * dt;
   }
 
   // eqs. (5)-(6): dr, and the tangential increment from the contact-point velocity
   //   v_t = (v_b - v_a)_t - (q_a w_a + q_b w_b) x n
-  // pa, pb: unscaled contact arms d/2 (1 + eps) of a and b; rminv: the reciprocal of the
-  // mid-step length rm, sm = rm / (pa + pb) (the arms' scale at mid-step; from elongation()
-  // and the kinematic pass, same step)
+  // n, r: the pair's unit normal and distance; pa, pb: unscaled contact arms d/2 (1 + eps) of
+  // a and b; rminv: the reciprocal of the mid-step length rm, sm = rm / (pa + pb) (the arms'
+  // scale at mid-step; from elongation(), same step). k.n is n (3 components).
   template <int D>
-  inline void pair_kinematics_mid(const double *dx, double r, double rminv, double sm,
+  inline void pair_kinematics_mid(const double *n, double r, double rminv, double sm,
                                   const double *va, const double *vb, const double *wa,
                                   const double *wb, double pa, double pb, double dt,
                                   PairKinematics &k)
   {
-    unit_normal<D>(dx, r, k.n);
+    for (int d = 0; d < 3; ++d) k.n[d] = (D == 3 || d < 2) ? n[d] : 0.0;
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     double nm[3];
-    mid_step_direction<D>(dx, dv, dt, rminv, nm);
+    mid_step_direction<D>(n, r, dv, dt, rminv, nm);
     const double qa = pa * sm, qb = pb * sm;
     const double vn = dot<D>(dv, nm);
     double vt[3];
@@ -141,15 +137,18 @@ namespace MCA_NS {
     k.dr = vn * dt;
   }
 
-  // the same from the positions and velocities alone (tests, single pairs)
+  // the same from the positions and velocities alone (tests, single pairs): dx = x_b - x_a,
+  // r = |dx|
   template <int D>
   inline void pair_kinematics(const double *dx, double r, const double *va, const double *vb,
                               const double *wa, const double *wb, double pa, double pb, double dt,
                               PairKinematics &k)
   {
+    double n[3];
+    unit_normal<D>(dx, r, n);
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
-    const double rm = mid_step_length<D>(dx, r, dv, dt);
-    pair_kinematics_mid<D>(dx, r, 1.0 / rm, rm / (pa + pb), va, vb, wa, wb, pa, pb, dt, k);
+    const double rm = mid_step_length<D>(n, r, dv, dt);
+    pair_kinematics_mid<D>(n, r, 1.0 / rm, rm / (pa + pb), va, vb, wa, wb, pa, pb, dt, k);
   }
 
   // Pair stiffness and weights of eqs. (5)-(6), a = 2G, d = diameter:
@@ -178,23 +177,39 @@ namespace MCA_NS {
     return (dsigma - B) * inv_a;
   }
 
+  // sqrt(1 + x) and 1 / sqrt(1 + x) for x >= 0: below x = 1e-6 their series to x^2 (the
+  // next terms, x^3 / 16 and 5 x^3 / 16, are below 3.2e-19, under the rounding of a double:
+  // the same value as the functions' to round-off, without a square root or a division)
+  inline double sqrt1p(double x)
+  {
+    return (x < 1.0e-6) ? 1.0 + x * (0.5 - 0.125 * x) : std::sqrt(1.0 + x);
+  }
+  inline double rsqrt1p(double x)
+  {
+    return (x < 1.0e-6) ? 1.0 - x * (0.5 - 0.375 * x) : 1.0 / std::sqrt(1.0 + x);
+  }
+
   // eq. (6), 3D convention: keep tau in the current contact plane, keeping its magnitude,
   // and turn it with the pair's mean spin about n (angle twist = w.n dt; zero in 2D).
-  // (The series 1 + tn^2/(2 |tau_t|^2) for the rescaling is not safe: when tau is tiny its
-  // direction is arbitrary and tn^2/|tau_t|^2 need not be small.)
+  // The projection tau_p = tau - (tau.n) n is scaled by s = |tau| / |tau_p| =
+  // sqrt(1 + (tau.n)^2 / |tau_p|^2); the turn tau_p + twist n x tau_p has the length
+  // |tau_p| sqrt(1 + twist^2) (n x tau_p is normal to tau_p and as long), so it is scaled by
+  // s / sqrt(1 + twist^2). Both factors are near 1 (the plane turns little in a step): their
+  // series (sqrt1p, rsqrt1p) apply where the arguments are small, the exact functions
+  // elsewhere (a tiny tau may point anywhere: (tau.n)^2 / |tau_p|^2 need not be small).
   template <int D> inline void rotate_tangential(double *tau, const double *n, double twist)
   {
     const double tn = dot<D>(tau, n);
     for (int d = 0; d < D; ++d) tau[d] -= tn * n[d];
+    const double t2 = dot<D>(tau, tau);
+    if (!(t2 > 0.0)) return;    // tau along n (or zero): nothing in the plane to keep
+    double s = sqrt1p(tn * tn / t2);
     if (D == 3 && twist != 0.0) {
       const double nxt[3] = {n[1] * tau[2] - n[2] * tau[1], n[2] * tau[0] - n[0] * tau[2],
                              n[0] * tau[1] - n[1] * tau[0]};
-      const double c = 1.0 / std::sqrt(1.0 + twist * twist);    // exact turn about n
-      for (int d = 0; d < 3; ++d) tau[d] = c * (tau[d] + twist * nxt[d]);
-    }
-    const double t2 = dot<D>(tau, tau);
-    if (t2 > 0.0) {
-      const double s = std::sqrt((t2 + tn * tn) / t2);
+      s *= rsqrt1p(twist * twist);    // exact turn about n
+      for (int d = 0; d < 3; ++d) tau[d] = s * (tau[d] + twist * nxt[d]);
+    } else {
       for (int d = 0; d < D; ++d) tau[d] *= s;
     }
   }

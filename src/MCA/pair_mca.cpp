@@ -724,12 +724,14 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
                      mat[MAX(type2mat[itype], type2mat[jtype])].name);
       }
       const double r = std::sqrt(rsq);
+      const double rinv = 1.0 / r;
       ActivePair<D> &p = ap[na++];
       p.h = h;
       p.a = flip ? j : i;
       p.b = flip ? i : j;
       p.r = r;
-      for (int d = 0; d < D; d++) p.dx[d] = flip ? -dij[d] : dij[d];
+      // n = (x_b - x_a) / r once here: the later loops need no division for it
+      for (int d = 0; d < D; d++) p.n[d] = (flip ? -dij[d] : dij[d]) * rinv;
     }
   }
   nactive = na;
@@ -776,7 +778,7 @@ template <int D> void PairMCA::volumetric_strain()
     const double pinv = 1.0 / (pa + pb);
     double rm;
     // S0 / r0 = face r0
-    const double w = face * r0 * elongation<D>(p.dx, p.r, v[a], v[b], dt, rm, ms[k].rminv);
+    const double w = face * r0 * elongation<D>(p.n, p.r, v[a], v[b], dt, rm, ms[k].rminv);
     ms[k].sm = rm * pinv;
     const double qa = pa * (p.r * pinv), qb = pb * (p.r * pinv);
     dtheta[a] += w * qa * invvol[a];
@@ -826,7 +828,7 @@ MCA_ALWAYS_INLINE void PairMCA::increment_pair(const PairArrays &A, const Active
   const bool linked = klink > 0.0, contact = klink < 1.0;
   const double dt = A.dt;
 
-  pair_kinematics_mid<D>(p.dx, p.r, ms.rminv, ms.sm, v[a], v[b], omega[a], omega[b],
+  pair_kinematics_mid<D>(p.n, p.r, ms.rminv, ms.sm, v[a], v[b], omega[a], omega[b],
                          ra * (1.0 + h[H_EPSA]), rb * (1.0 + h[H_EPSB]), dt, kin);
   // eq. (6), 3D: tau follows the contact plane and the pair's spin about n. (2D keeps
   // tau as its component along t = z x n, which turns with the pair by itself.)
@@ -981,7 +983,7 @@ template <int D>
 inline void PairMCA::record_force(const PairArrays &A, const ActivePair<D> &p, const double *vt,
                                   double *n, double &qa, double &qb, double *F) const
 {
-  unit_normal<D>(p.dx, p.r, n);
+  for (int d = 0; d < 3; d++) n[d] = (D == 3 || d < 2) ? p.n[d] : 0.0;
   contact_arms(p.h, A.radius[p.a], A.radius[p.b], p.r, qa, qb);
   traction_force<D>(A, p, n, vt, F);
 }
@@ -1246,8 +1248,8 @@ template <int D, bool TENSOR> void PairMCA::force_loop(const PairArrays &A, bool
     if (tally) tally_pair_energy<D>(p);
     // virial: force on a, x_a - x_b
     if (evflag)
-      ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.dx[0], -p.dx[1],
-                   (D == 3 ? -p.dx[2] : 0.0));
+      ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.r * p.n[0],
+                   -p.r * p.n[1], (D == 3 ? -p.r * p.n[2] : 0.0));
   }
 }
 
@@ -1399,8 +1401,8 @@ template <int D> void PairMCA::correction_pass()
       const double dF[3] = {F[0] - Ft[0], F[1] - Ft[1], F[2] - Ft[2]};
       apply_pair_force<D>(A, p, n, dF, qa, qb);
       if (evflag)
-        ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, dF[0], dF[1], dF[2], -p.dx[0],
-                     -p.dx[1], (D == 3 ? -p.dx[2] : 0.0));
+        ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, dF[0], dF[1], dF[2], -p.r * p.n[0],
+                     -p.r * p.n[1], (D == 3 ? -p.r * p.n[2] : 0.0));
     }
     if (eflag_either) tally_pair_energy<D>(p);
   }

@@ -151,13 +151,13 @@ class PairMCA : public Pair {
   int rev_de;               // 1 if the final reverse communication carries de
 
   // pairs with a record, found by pass 0 and used by pass 1 (canonical orientation)
-  // (D components of dx: a 2D record is 40 bytes, a 3D one 48; the loops stream them several
+  // (D components of n: a 2D record is 40 bytes, a 3D one 48; the loops stream them several
   // times a step, and 8 bytes more per record cost 2-6% of the step, bench/README.md)
   template <int D> struct ActivePair {
-    double *h;       // history record
-    int a, b;        // a = lower tag
-    double r;        // distance
-    double dx[D];    // x_b - x_a
+    double *h;      // history record
+    int a, b;       // a = lower tag
+    double r;       // distance |x_b - x_a|
+    double n[D];    // unit vector a -> b, (x_b - x_a) / r (x_b - x_a is r n)
   };
   // each pair's mid-step values of the step (volumetric_strain, real steps only) for the
   // increments: a stream of their own, so that the active pairs are written once a step
