@@ -152,6 +152,65 @@ TEST(Fracture, V5_2d_compression) { check_strength(2, -1); }
 TEST(Fracture, V5_3d_tension) { check_strength(3, +1); }
 TEST(Fracture, V5_3d_compression) { check_strength(3, -1); }
 
+// fix mca/bond alone has pair mca make the automata's strain increments only for the pairs
+// that fracture (their debonding needs them: fracture pass); with eps_eq accumulated
+// (compute mca/atom eps_eq) they are made for every automaton in the force loop. Under the
+// same prescribed motion both debond the same pairs by the same amounts, to the bit.
+TEST(Fracture, strain_increments_on_demand_debond_as_the_full_tensors)
+{
+  for (int dim : {2, 3}) {
+    // per run (on demand, full), per snapshot (during debonding, at the end): damage, nlink
+    // and the axial stress of every automaton
+    std::vector<double> state[2][2];
+    double broken[2] = {0.0, 0.0};
+    for (int full = 0; full < 2; full++) {
+      Sim sim(MPI_COMM_SELF);
+      sim.cmd(block(dim));
+      const std::string axx = (dim == 2) ? "syy" : "szz";
+      sim.cmd("compute s all mca/atom damage nlink " + axx + (full ? " eps_eq" : "") +
+              "\nthermo_style custom step f_bond[3]\nthermo 100000");
+      // uniaxial tension at 250/s (2.5e-6 per step) past the strength, then debonding
+      const double nu = (dim == 2) ? NU / (1 - NU) : NU;
+      double L[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+      for (int k = 0; k < dim; k++) L[k][k] = (k == dim - 1) ? 250.0 : -nu * 250.0;
+      affine_motion(sim, dim, L);
+      for (int snap = 0; snap < 2; snap++) {
+        sim.cmd(snap == 0 ? "run 1700" : "run 900");
+        const int w = full ? 4 : 3;    // (eps_eq is the 4th column)
+        const std::vector<double> all = sim.gather("c_s", w);
+        for (size_t i = 0; i < all.size(); i += w)
+          state[full][snap].insert(state[full][snap].end(), all.begin() + i, all.begin() + i + 3);
+      }
+      broken[full] = sim.eval("f_bond[3]");
+    }
+    for (int snap = 0; snap < 2; snap++) {
+      const std::vector<double> &a = state[0][snap], &b = state[1][snap];
+      ASSERT_EQ(a.size(), b.size());
+      double dmean = 0.0, smax = 0.0, sdiff = 0.0;
+      int ndiff = 0;
+      for (size_t i = 0; i < a.size(); i += 3) {
+        ndiff += (a[i] != b[i]) + (a[i + 1] != b[i + 1]);
+        dmean += 3.0 * a[i] / a.size();
+        smax = std::max(smax, std::fabs(b[i + 2]));
+        sdiff = std::max(sdiff, std::fabs(a[i + 2] - b[i + 2]));
+      }
+      std::printf("[ strain on demand %dD, %s ] mean damage %.4f; damage or link counts "
+                  "different for %d automata; largest stress difference %.3g Pa of %.3g Pa\n",
+                  dim, snap ? "end" : "debonding", dmean, ndiff, sdiff, smax);
+      EXPECT_GT(dmean, snap ? 0.5 : 0.01);    // the pairs fracture
+      if (snap == 0) {
+        EXPECT_GT(smax, 0.1 * ST);
+      }
+      EXPECT_EQ(ndiff, 0);
+      // the stored tensors take the deferred pairs' corrections in another order: round-off
+      EXPECT_LE(sdiff, 1.0e-12 * smax);
+    }
+    std::printf("[ strain on demand %dD ] links broken %.0f / %.0f\n", dim, broken[0], broken[1]);
+    EXPECT_GT(broken[0], 50.0);
+    EXPECT_EQ(broken[0], broken[1]);
+  }
+}
+
 // kinetic debonding: past the criterion k_link falls linearly in eps_eq with slope 1/eps_max.
 // Unequal biaxial tension (lateral rate half the axial one) stretches every pair direction
 // of the lattice, so all interior pairs debond together and the mean is the per-pair law.

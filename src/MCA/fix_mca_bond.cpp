@@ -59,7 +59,8 @@ void FixMCABond::init()
   if (!pair) error->all(FLERR, "Fix mca/bond requires pair_style mca");
   if (modify->get_fix_by_style("^mca/bond").size() > 1)
     error->all(FLERR, "Fix mca/bond: only one such fix may be defined");
-  pair->request_strain();    // eq. (9) needs each automaton's equivalent strain increment
+  // eq. (9) needs the equivalent strain increments only of the automata of pairs that fracture:
+  // pair mca makes those on demand (FixMCABond::FRACTURES)
 
   ntypes = atom->ntypes;
   params.assign((ntypes + 1) * (ntypes + 1), PairParams());

@@ -49,10 +49,15 @@ class FixMCABond : public Fix {
   };
   // Called by pair mca in its correction pass for one pair (canonical record h): eq. (9)
   // fracture with the pair tensor (sa + sb)/2 and strain increment (da + db)/2, then
-  // eqs. (10)-(12) bonding with the plastic work increments dwa + dwb. Returns the new k_link.
+  // eqs. (10)-(12) bonding with the plastic work increments dwa + dwb. Returns the new k_link,
+  // or FRACTURES when the pair fractures and the strain increments are not given (deps < 0:
+  // pair mca makes them only for the automata of such pairs, then calls debond()).
   // count: 1 if this rank counts the pair's events (each pair is counted once)
+  static constexpr double FRACTURES = -1.0;
   inline double kinetics(double klink, double sigma, int ta, int tb, const AtomShare &a,
                          const AtomShare &b, int count);
+  // eq. (9), kinetic debonding of a pair that fractures: k_link -= (da + db)/2 / eps_max
+  inline double debond(double klink, int ta, int tb, double da, double db, int count);
   // eq. (9) for a fully linked pair (k_link = 1, so scale 1/2): phi_max = g_a + g_b with each
   // automaton's share g = (A+1)/4 seq + 3(A-1)/4 mean - sigma_c/2 (seq, mean: its von Mises
   // stress and mean stress). False when that share is clearly negative for every breakable
@@ -103,12 +108,8 @@ inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, c
                                    3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
       const double phi = 0.5 * (p.A + 1.0) * seq + 1.5 * (p.A - 1.0) * m - p.sigma_c;
       if (phi > 0.0) {
-        klink -= 0.5 * (a.deps + b.deps) * p.inv_eps_max;
-        if (klink <= 0.0) {
-          klink = 0.0;
-          nbroken += count;
-        }
-        return klink;
+        if (a.deps < 0.0 || b.deps < 0.0) return FRACTURES;
+        return debond(klink, ta, tb, a.deps, b.deps, count);
       }
     }
   }
@@ -124,6 +125,16 @@ inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, c
       if (klink == 0.0) nformed += count;
       klink = (klink + dk > 1.0) ? 1.0 : klink + dk;
     }
+  }
+  return klink;
+}
+
+inline double FixMCABond::debond(double klink, int ta, int tb, double da, double db, int count)
+{
+  klink -= 0.5 * (da + db) * params[ta * (ntypes + 1) + tb].inv_eps_max;
+  if (klink <= 0.0) {
+    klink = 0.0;
+    nbroken += count;
   }
   return klink;
 }

@@ -51,7 +51,17 @@ using namespace LAMMPS_NS;
 using namespace MCA_NS;
 
 namespace {
-enum { REV_DTHETA, FWD_THETA, REV_TRIAL, FWD_PLASTIC, REV_STRESS, REV_COUNTS };
+enum {
+  REV_DTHETA,
+  FWD_THETA,
+  REV_TRIAL,
+  FWD_PLASTIC,
+  REV_STRESS,
+  REV_COUNTS,
+  REV_NEED,
+  FWD_NEED,
+  FWD_DEPS
+};
 constexpr double SAFE_DT_FRACTION = 0.25;    // warn above this fraction of d/c_p
 constexpr double BIG_SIZE = 1.0e300;
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
@@ -627,6 +637,7 @@ template <int D> void PairMCA::step(bool update_state, bool staged)
     increment_pass<D>();
     atom_stage();
     correction_pass<D>();
+    if (strain_on_demand()) fracture_pass<D>();
   } else {
     force_pass<D>(update_state);
   }
@@ -957,8 +968,10 @@ template <int D> inline double PairMCA::bond_kinetics(const ActivePair<D> &p, in
 {
   const double *h = p.h;
   const int a = p.a, b = p.b;
-  const FixMCABond::AtomShare sa = {tens[a], tseq[a], smean[a], depsv[a], dwv[a]};
-  const FixMCABond::AtomShare sb = {tens[b], tseq[b], smean[b], depsv[b], dwv[b]};
+  // (on demand: no strain increments yet, FixMCABond::FRACTURES)
+  const bool given = !strain_on_demand();
+  const FixMCABond::AtomShare sa = {tens[a], tseq[a], smean[a], given ? depsv[a] : -1.0, dwv[a]};
+  const FixMCABond::AtomShare sb = {tens[b], tseq[b], smean[b], given ? depsv[b] : -1.0, dwv[b]};
   return fix_bond->kinetics(h[H_KLINK], h[H_SIGMA], atom->type[a], atom->type[b], sa, sb, count);
 }
 
@@ -980,11 +993,18 @@ template <int D> inline void PairMCA::set_link(const ActivePair<D> &p, double k1
 ------------------------------------------------------------------------- */
 
 template <int D>
-inline void PairMCA::record_force(const PairArrays &A, const ActivePair<D> &p, const double *vt,
-                                  double *n, double &qa, double &qb, double *F) const
+inline void PairMCA::pair_geometry(const PairArrays &A, const ActivePair<D> &p, double *n,
+                                   double &qa, double &qb) const
 {
   for (int d = 0; d < 3; d++) n[d] = (D == 3 || d < 2) ? p.n[d] : 0.0;
   contact_arms(p.h, A.radius[p.a], A.radius[p.b], p.r, qa, qb);
+}
+
+template <int D>
+inline void PairMCA::record_force(const PairArrays &A, const ActivePair<D> &p, const double *vt,
+                                  double *n, double &qa, double &qb, double *F) const
+{
+  pair_geometry<D>(A, p, n, qa, qb);
   traction_force<D>(A, p, n, vt, F);
 }
 
@@ -1306,7 +1326,7 @@ void PairMCA::atom_stage()
       }
       for (int k = 0; k < 6; k++) ti[k] = stress[i][k];
       tseq[i] = von_mises(ti);
-      if (fix_bond) depsv[i] = equivalent_strain(de[i]);
+      if (fix_bond && strain_wanted) depsv[i] = equivalent_strain(de[i]);
     }
     for (int i = i0; i < i1; i++) {
       double *si = s[i];
@@ -1322,7 +1342,7 @@ void PairMCA::atom_stage()
   for (int i = nlocal; i < nall; i++)
     for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
   comm_stage = FWD_PLASTIC;
-  comm->forward_comm(this, fix_bond ? 11 : 2);
+  comm->forward_comm(this, fix_bond ? (strain_wanted ? 11 : 10) : 2);
   for (int i = nlocal; i < nall; i++) mark_hot(i);
 }
 
@@ -1356,6 +1376,7 @@ template <int D> void PairMCA::force_pass(bool update_state)
 template <int D> void PairMCA::correction_pass()
 {
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  nfracturing = 0;
   // nothing to correct and no energy to tally: the trial state is final
   if (nhot == 0 && npartial == 0 && !eflag_either) return;
   const PairArrays A = pair_arrays();
@@ -1390,19 +1411,106 @@ template <int D> void PairMCA::correction_pass()
     }
     if (fix_bond) {
       const double k1 = bond_kinetics<D>(p, newton_pair || p.a < nlocal);
+      if (k1 == FixMCABond::FRACTURES) {
+        // debonds in fracture_pass, once its automata's strain increments are made: its
+        // force correction and energy follow there
+        const int plastic = changed;
+        if (!changed) remake_trial();
+        if (nfracturing == fracturing.size()) fracturing.resize(2 * nfracturing + 16);
+        fracturing[nfracturing++] = {static_cast<int>(k), plastic, {Ft[0], Ft[1], Ft[2]}};
+        continue;
+      }
       if (k1 != k0) {
         if (!changed) remake_trial();
         set_link<D>(p, k1);
       }
     }
-    if (changed) {
-      double F[3];
-      traction_force<D>(A, p, n, vt, F);
-      const double dF[3] = {F[0] - Ft[0], F[1] - Ft[1], F[2] - Ft[2]};
-      apply_pair_force<D>(A, p, n, dF, qa, qb);
-      if (evflag)
-        ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, dF[0], dF[1], dF[2], -p.r * p.n[0],
-                     -p.r * p.n[1], (D == 3 ? -p.r * p.n[2] : 0.0));
+    if (changed) correct_force<D>(A, p, n, vt, Ft, qa, qb);
+    if (eflag_either) tally_pair_energy<D>(p);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a changed pair's force correction F - F_trial (F from its record now), applied and tallied
+------------------------------------------------------------------------- */
+
+template <int D>
+inline void PairMCA::correct_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
+                                   const double *vt, const double *Ft, double qa, double qb)
+{
+  double F[3];
+  traction_force<D>(A, p, n, vt, F);
+  const double dF[3] = {F[0] - Ft[0], F[1] - Ft[1], F[2] - Ft[2]};
+  apply_pair_force<D>(A, p, n, dF, qa, qb);
+  if (evflag)
+    ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, dF[0], dF[1], dF[2],
+                 -p.r * p.n[0], -p.r * p.n[1], (D == 3 ? -p.r * p.n[2] : 0.0));
+}
+
+/* ----------------------------------------------------------------------
+   staged pass 2b (fix mca/bond, the strain increments on demand): the kinetic debonding (9)
+   of the pairs that fracture this step needs their automata's equivalent strain increments.
+   Those automata's tensors de (7) are summed over all their pairs (on every rank: ghosts
+   take part with newton on), in the pairs' order, as the force loop would; then the pairs
+   debond, their force corrections F - F_trial and energies. Only on steps where some pair
+   fractures (one reduction over the ranks each step).
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::fracture_pass()
+{
+  int any = (nfracturing > 0), any_all = 0;
+  MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
+  if (!any_all) return;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const ActivePair<D> *ap = active<D>().data();
+  const TrialVelocity<D> *tvs = trial_vt<D>().data();
+  if (need_strain.size() < static_cast<size_t>(nall)) need_strain.resize(atom->nmax);
+  std::fill_n(need_strain.data(), nall, 0.0);
+  for (size_t m = 0; m < nfracturing; m++) {
+    const ActivePair<D> &p = ap[fracturing[m].k];
+    need_strain[p.a] = need_strain[p.b] = 1.0;
+  }
+  // with newton on, a pair of an owned and a ghost automaton is on one rank only: the owners
+  // learn what is needed, then the ghosts (with newton off each rank has all pairs of its own)
+  if (newton_pair) {
+    comm_stage = REV_NEED;
+    comm->reverse_comm(this, 1);
+    comm_stage = FWD_NEED;
+    comm->forward_comm(this, 1);
+  }
+  zero_sums(false, true);
+  const PairArrays A = pair_arrays();
+  for (size_t k = 0; k < nactive; k++) {
+    const ActivePair<D> &p = ap[k];
+    if (need_strain[p.a] == 0.0 && need_strain[p.b] == 0.0) continue;
+    double n[3], qa, qb;
+    pair_geometry<D>(A, p, n, qa, qb);
+    add_strain<D>(A, p, n, tvs[k], qa, qb);
+  }
+  if (newton_pair) {
+    comm_stage = REV_STRESS;
+    rev_stress = 0;
+    rev_de = 1;
+    comm->reverse_comm(this, 6);
+  }
+  for (int i = 0; i < nlocal; i++)
+    depsv[i] = (need_strain[i] != 0.0) ? equivalent_strain(de[i]) : 0.0;
+  comm_stage = FWD_DEPS;
+  comm->forward_comm(this, 1);
+
+  const int *type = atom->type;
+  for (size_t m = 0; m < nfracturing; m++) {
+    const Fracturing &fr = fracturing[m];
+    const ActivePair<D> &p = ap[fr.k];
+    const double k0 = p.h[H_KLINK];
+    const double k1 = fix_bond->debond(k0, type[p.a], type[p.b], depsv[p.a], depsv[p.b],
+                                       newton_pair || p.a < nlocal);
+    if (k1 != k0) set_link<D>(p, k1);
+    if (k1 != k0 || fr.plastic) {
+      double n[3], qa, qb;
+      pair_geometry<D>(A, p, n, qa, qb);
+      correct_force<D>(A, p, n, tvs[fr.k].v, fr.Ft, qa, qb);
     }
     if (eflag_either) tally_pair_energy<D>(p);
   }
@@ -1498,10 +1606,14 @@ int PairMCA::pack_forward_comm(int n, int *list_, double *buf, int /*pbc_flag*/,
       if (fix_bond) {
         for (int c = 0; c < 6; c++) buf[m++] = tens[i][c];
         buf[m++] = tseq[i];
-        buf[m++] = depsv[i];
+        if (strain_wanted) buf[m++] = depsv[i];
         buf[m++] = dwv[i];
       }
     }
+  } else if (comm_stage == FWD_NEED) {
+    for (int k = 0; k < n; k++) buf[m++] = need_strain[list_[k]];
+  } else if (comm_stage == FWD_DEPS) {
+    for (int k = 0; k < n; k++) buf[m++] = depsv[list_[k]];
   } else {
     for (int k = 0; k < n; k++) {
       buf[m++] = dtheta[list_[k]];
@@ -1521,10 +1633,14 @@ void PairMCA::unpack_forward_comm(int n, int first, double *buf)
       if (fix_bond) {
         for (int c = 0; c < 6; c++) tens[i][c] = buf[m++];
         tseq[i] = buf[m++];
-        depsv[i] = buf[m++];
+        if (strain_wanted) depsv[i] = buf[m++];
         dwv[i] = buf[m++];
       }
     }
+  } else if (comm_stage == FWD_NEED) {
+    for (int i = first; i < first + n; i++) need_strain[i] = buf[m++];
+  } else if (comm_stage == FWD_DEPS) {
+    for (int i = first; i < first + n; i++) depsv[i] = buf[m++];
   } else {
     for (int i = first; i < first + n; i++) {
       dtheta[i] = buf[m++];
@@ -1548,6 +1664,8 @@ int PairMCA::pack_reverse_comm(int n, int first, double *buf)
       for (int k = 0; k < 6; k++) buf[m++] = stress[i][k];
       if (strain_wanted)
         for (int k = 0; k < 6; k++) buf[m++] = de[i][k];
+    } else if (comm_stage == REV_NEED) {
+      buf[m++] = need_strain[i];
     } else {
       for (int k = 0; k < 4; k++) buf[m++] = counts[i][k];
     }
@@ -1571,6 +1689,9 @@ void PairMCA::unpack_reverse_comm(int n, int *list_, double *buf)
       for (int c = 0; c < 6; c++) stress[i][c] += buf[m++];
       if (strain_wanted)
         for (int c = 0; c < 6; c++) de[i][c] += buf[m++];
+    } else if (comm_stage == REV_NEED) {
+      const double wanted = buf[m++];
+      if (wanted > need_strain[i]) need_strain[i] = wanted;
     } else {
       for (int c = 0; c < 4; c++) counts[i][c] += buf[m++];
     }

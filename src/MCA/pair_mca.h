@@ -101,7 +101,7 @@ class PairMCA : public Pair {
   MCA_NS::Packing packing;    // resolved packing (AUTO until detected)
   double mass_scale, link_tol, cutoff_factor;
   int links_made;          // 1 once the initial links of the first run exist
-  int strain_wanted;       // 1 while eps_eq is used (compute mca/atom eps_eq, fix mca/bond)
+  int strain_wanted;       // 1 while eps_eq is accumulated (compute mca/atom eps_eq)
   bigint natoms_linked;    // automata at the first run (none may be added later)
 
   // materials: the file's blocks, the type -> material map, per-type flat parameters
@@ -203,6 +203,20 @@ class PairMCA : public Pair {
   std::vector<PairAtoms> pair_atoms;
   std::vector<int> partial;
   size_t npartial = 0;
+  // staged step with fix mca/bond: the pairs that fracture this step (eq. (9) true), whose
+  // debonding waits for their automata's strain increments (fracture_pass): the pair and
+  // its trial force
+  struct Fracturing {
+    int k;          // active pair
+    int plastic;    // 1 if its record was corrected plastically (8)
+    double Ft[3];
+  };
+  std::vector<Fracturing> fracturing;
+  size_t nfracturing = 0;
+  std::vector<double> need_strain;    // per automaton: 1 if its strain increment is wanted
+  // the strain-increment tensors are made for every automaton while eps_eq is accumulated,
+  // else with fix mca/bond only for the automata of the pairs that fracture
+  bool strain_on_demand() const { return fix_bond && !strain_wanted; }
 
   // The per-atom arrays and constants the per-pair functions use, taken once per loop: the
   // compiler cannot keep this->atom->... in registers across a pair's stores of doubles (it
@@ -236,6 +250,10 @@ class PairMCA : public Pair {
   void mark_hot(int i);
   template <int D> void force_pass(bool update_state);
   template <int D> void correction_pass();
+  template <int D> void fracture_pass();
+  template <int D>
+  void correct_force(const PairArrays &A, const ActivePair<D> &p, const double *n, const double *vt,
+                     const double *Ft, double qa, double qb);
   void zero_sums(bool with_tensor, bool with_strain);
   void finish_atoms(bool update_state, bool first_links, bool staged);
   // one sum of the automaton's volumetric strain, position and this step's pair force and
@@ -273,6 +291,9 @@ class PairMCA : public Pair {
   template <int D, bool TENSOR = true>
   void apply_pair_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
                         const double *F, double qa, double qb);
+  template <int D>
+  void pair_geometry(const PairArrays &A, const ActivePair<D> &p, double *n, double &qa,
+                     double &qb) const;
   template <int D>
   void record_force(const PairArrays &A, const ActivePair<D> &p, const double *vt, double *n,
                     double &qa, double &qb, double *F) const;
