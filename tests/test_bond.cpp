@@ -19,9 +19,19 @@ using namespace mca_test;
 namespace {
 
 // one automaton's share of a pair for FixMCABond::kinetics: tensor t, its sigma_eq and mean
-LAMMPS_NS::FixMCABond::AtomShare share(const double *t, double deps, double dw)
+LAMMPS_NS::FixMCABond::AtomShare share(const double *t, double dw)
 {
-  return {t, LAMMPS_NS::MCA_NS::von_mises(t), LAMMPS_NS::MCA_NS::tensor_mean(t), deps, dw};
+  return {t, LAMMPS_NS::MCA_NS::von_mises(t), LAMMPS_NS::MCA_NS::tensor_mean(t), dw};
+}
+
+// eqs. (9)-(12) on one pair as pair mca applies them: the kinetics, then (a pair that
+// fractures) the debonding with both automata's equivalent strain increment de
+double pair_kinetics(LAMMPS_NS::FixMCABond *f, double klink, double sigma, int ta, int tb,
+                     const LAMMPS_NS::FixMCABond::AtomShare &a,
+                     const LAMMPS_NS::FixMCABond::AtomShare &b, double de)
+{
+  const double k1 = f->kinetics(klink, sigma, ta, tb, a, b, 1);
+  return (k1 == LAMMPS_NS::FixMCABond::FRACTURES) ? f->debond(klink, ta, tb, de, de, 1) : k1;
 }
 
 const double NU = 0.33, ST = 2.0e8, SC = 4.0e8, EPS_MAX = 0.001;
@@ -155,7 +165,8 @@ TEST(Fracture, V5_3d_compression) { check_strength(3, -1); }
 // fix mca/bond alone has pair mca make the automata's strain increments only for the pairs
 // that fracture (their debonding needs them: fracture pass); with eps_eq accumulated
 // (compute mca/atom eps_eq) they are made for every automaton in the force loop. Under the
-// same prescribed motion both debond the same pairs by the same amounts, to the bit.
+// same prescribed motion both debond the same pairs by the same amounts (in the fracture
+// pass both), to the bit.
 TEST(Fracture, strain_increments_on_demand_debond_as_the_full_tensors)
 {
   for (int dim : {2, 3}) {
@@ -202,8 +213,8 @@ TEST(Fracture, strain_increments_on_demand_debond_as_the_full_tensors)
         EXPECT_GT(smax, 0.1 * ST);
       }
       EXPECT_EQ(ndiff, 0);
-      // the stored tensors take the deferred pairs' corrections in another order: round-off
-      EXPECT_LE(sdiff, 1.0e-12 * smax);
+      // both add the fracturing pairs' corrections in the fracture pass, in the same order
+      EXPECT_EQ(sdiff, 0.0);
     }
     std::printf("[ strain on demand %dD ] links broken %.0f / %.0f\n", dim, broken[0], broken[1]);
     EXPECT_GT(broken[0], 50.0);
@@ -429,7 +440,7 @@ TEST(BondKinetics, formulas)
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   // type 1 = BOND (smin 4.5e8, smax 5.5e8, W_min 2.4e6, W_max 1.2e6)
   auto bond = [&](double k, double sigma, double dw) {
-    return f->kinetics(k, sigma, 1, 1, share(zero, 0.0, dw), share(zero, 0.0, dw), 1);
+    return pair_kinetics(f, k, sigma, 1, 1, share(zero, dw), share(zero, dw), 0.0);
   };
   EXPECT_DOUBLE_EQ(bond(0.0, -5.0e8, 0.09e6), 0.18e6 / 1.8e6);      // midway: W = 1.8e6
   EXPECT_DOUBLE_EQ(bond(0.0, -4.5e8, 0.12e6), 0.24e6 / 2.4e6);      // at sigma_link_min: W_min
@@ -443,7 +454,7 @@ TEST(BondKinetics, formulas)
   // type 2 = FRAC (sigma_t 2e8, sigma_c 4e8, eps_max 1e-3): uniaxial tension s_yy
   auto frac = [&](double k, double sigma, double syy, double de) {
     const double t[6] = {0, syy, 0, 0, 0, 0};
-    return f->kinetics(k, sigma, 2, 2, share(t, de, 0.0), share(t, de, 0.0), 1);
+    return pair_kinetics(f, k, sigma, 2, 2, share(t, 0.0), share(t, 0.0), de);
   };
   EXPECT_DOUBLE_EQ(frac(1.0, 1.0e8, 1.99e8, 1.0e-5), 1.0);            // below sigma_t
   EXPECT_DOUBLE_EQ(frac(1.0, 1.0e8, 2.01e8, 1.0e-5), 1.0 - 1.0e-2);   // dk = -de / eps_max
@@ -456,7 +467,7 @@ TEST(BondKinetics, formulas)
   EXPECT_DOUBLE_EQ(frac(0.005, 1.0e8, 1.0e7, 1.0e-5), 0.0);           // broken, not negative
   // a FRAC-BOND pair (no interface block): breakable by FRAC's strengths, not bondable
   const double t[6] = {0, 2.01e8, 0, 0, 0, 0};
-  EXPECT_DOUBLE_EQ(f->kinetics(1.0, 1.0e8, 1, 2, share(t, 1.0e-5, 0), share(t, 1.0e-5, 0), 1),
+  EXPECT_DOUBLE_EQ(pair_kinetics(f, 1.0, 1.0e8, 1, 2, share(t, 0), share(t, 0), 1.0e-5),
                    0.99);
 }
 
@@ -495,7 +506,7 @@ TEST(BondKinetics, bound_never_skips_a_failing_pair)
     const double expect = (p > 0.0) ? klink - de / 1.0e-3 : klink;
     failing += (p > 0.0);
     near += (std::fabs(p) < 1.0e-6 * sc);
-    const double got = f->kinetics(klink, sigma, 2, 2, share(ta, de, 0.0), share(tb, de, 0.0), 1);
+    const double got = pair_kinetics(f, klink, sigma, 2, 2, share(ta, 0.0), share(tb, 0.0), de);
     ASSERT_EQ(got, std::max(expect, 0.0)) << "pair " << n << " phi " << p;
   }
   EXPECT_GT(failing, 5000);    // both sides of the surface are sampled, most within 1e-9
@@ -534,9 +545,9 @@ TEST(BondKinetics, automaton_bound_never_skips_a_failing_linked_pair)
       ta[c] *= fac;
       tb[c] *= fac;
     }
-    const auto a = share(ta, de, 0.0), b = share(tb, de, 0.0);
+    const auto a = share(ta, 0.0), b = share(tb, 0.0);
     const bool visit = f->may_break(2, a.seq, a.mean) || f->may_break(2, b.seq, b.mean);
-    const double got = f->kinetics(1.0, sigma, 2, 2, a, b, 1);
+    const double got = pair_kinetics(f, 1.0, sigma, 2, 2, a, b, de);
     failing += (got < 1.0);
     if (!visit) {
       skipped++;

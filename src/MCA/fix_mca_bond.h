@@ -42,16 +42,16 @@ class FixMCABond : public Fix {
   };
 
   // one automaton's share of a pair's kinetics: its returned trial tensor (6), that tensor's
-  // von Mises stress and mean, its equivalent strain and plastic work increments of the step
+  // von Mises stress and mean, and its plastic work increment of the step
   struct AtomShare {
     const double *s;
-    double seq, mean, deps, dw;
+    double seq, mean, dw;
   };
-  // Called by pair mca in its correction pass for one pair (canonical record h): eq. (9)
-  // fracture with the pair tensor (sa + sb)/2 and strain increment (da + db)/2, then
-  // eqs. (10)-(12) bonding with the plastic work increments dwa + dwb. Returns the new k_link,
-  // or FRACTURES when the pair fractures and the strain increments are not given (deps < 0:
-  // pair mca makes them only for the automata of such pairs, then calls debond()).
+  // Called by pair mca in its correction pass for one pair (canonical record h): the eq. (9)
+  // fracture test with the pair tensor (sa + sb)/2, then eqs. (10)-(12) bonding with the
+  // plastic work increments dwa + dwb. Returns the new k_link, or FRACTURES when the pair
+  // fractures: its kinetic debonding needs the automata's equivalent strain increments,
+  // which pair mca has once all pairs are corrected (its fracture pass), and calls debond().
   // count: 1 if this rank counts the pair's events (each pair is counted once)
   static constexpr double FRACTURES = -1.0;
   inline double kinetics(double klink, double sigma, int ta, int tb, const AtomShare &a,
@@ -107,10 +107,7 @@ inline double FixMCABond::kinetics(double klink, double sigma, int ta, int tb, c
       const double seq = std::sqrt(1.5 * (dxx * dxx + dyy * dyy + dzz * dzz) +
                                    3.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]));
       const double phi = 0.5 * (p.A + 1.0) * seq + 1.5 * (p.A - 1.0) * m - p.sigma_c;
-      if (phi > 0.0) {
-        if (a.deps < 0.0 || b.deps < 0.0) return FRACTURES;
-        return debond(klink, ta, tb, a.deps, b.deps, count);
-      }
+      if (phi > 0.0) return FRACTURES;
     }
   }
   if (klink < 1.0 && p.bondable && -sigma >= p.smin) {

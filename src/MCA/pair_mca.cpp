@@ -637,7 +637,7 @@ template <int D> void PairMCA::step(bool update_state, bool staged)
     increment_pass<D>();
     atom_stage();
     correction_pass<D>();
-    if (strain_on_demand()) fracture_pass<D>();
+    if (fix_bond) fracture_pass<D>();
   } else {
     force_pass<D>(update_state);
   }
@@ -968,10 +968,8 @@ template <int D> inline double PairMCA::bond_kinetics(const ActivePair<D> &p, in
 {
   const double *h = p.h;
   const int a = p.a, b = p.b;
-  // (on demand: no strain increments yet, FixMCABond::FRACTURES)
-  const bool given = !strain_on_demand();
-  const FixMCABond::AtomShare sa = {tens[a], tseq[a], smean[a], given ? depsv[a] : -1.0, dwv[a]};
-  const FixMCABond::AtomShare sb = {tens[b], tseq[b], smean[b], given ? depsv[b] : -1.0, dwv[b]};
+  const FixMCABond::AtomShare sa = {tens[a], tseq[a], smean[a], dwv[a]};
+  const FixMCABond::AtomShare sb = {tens[b], tseq[b], smean[b], dwv[b]};
   return fix_bond->kinetics(h[H_KLINK], h[H_SIGMA], atom->type[a], atom->type[b], sa, sb, count);
 }
 
@@ -1448,56 +1446,61 @@ inline void PairMCA::correct_force(const PairArrays &A, const ActivePair<D> &p, 
 }
 
 /* ----------------------------------------------------------------------
-   staged pass 2b (fix mca/bond, the strain increments on demand): the kinetic debonding (9)
-   of the pairs that fracture this step needs their automata's equivalent strain increments.
-   Those automata's tensors de (7) are summed over all their pairs (on every rank: ghosts
-   take part with newton on), in the pairs' order, as the force loop would; then the pairs
-   debond, their force corrections F - F_trial and energies. Only on steps where some pair
-   fractures (one reduction over the ranks each step).
+   staged pass 2b (fix mca/bond): the kinetic debonding (9) of the pairs that fracture this
+   step needs their automata's equivalent strain increments. Unless eps_eq is accumulated
+   (then all are made), those automata's tensors de (7) are summed over all their pairs (on
+   every rank: ghosts take part with newton on), in the pairs' order, as the force loop would,
+   only on steps where some pair fractures (one reduction over the ranks each step). Then
+   the pairs debond, their force corrections F - F_trial and energies.
 ------------------------------------------------------------------------- */
 
 template <int D> void PairMCA::fracture_pass()
 {
-  int any = (nfracturing > 0), any_all = 0;
-  MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
-  if (!any_all) return;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
   const ActivePair<D> *ap = active<D>().data();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
-  if (need_strain.size() < static_cast<size_t>(nall)) need_strain.resize(atom->nmax);
-  std::fill_n(need_strain.data(), nall, 0.0);
-  for (size_t m = 0; m < nfracturing; m++) {
-    const ActivePair<D> &p = ap[fracturing[m].k];
-    need_strain[p.a] = need_strain[p.b] = 1.0;
-  }
-  // with newton on, a pair of an owned and a ghost automaton is on one rank only: the owners
-  // learn what is needed, then the ghosts (with newton off each rank has all pairs of its own)
-  if (newton_pair) {
-    comm_stage = REV_NEED;
-    comm->reverse_comm(this, 1);
-    comm_stage = FWD_NEED;
+  const PairArrays A = pair_arrays();
+  // while eps_eq is accumulated, every automaton's increment is made already (atom_stage,
+  // the ghosts' by FWD_PLASTIC)
+  if (!strain_wanted) {
+    int any = (nfracturing > 0), any_all = 0;
+    MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
+    if (!any_all) return;
+    if (need_strain.size() < static_cast<size_t>(nall)) need_strain.resize(atom->nmax);
+    std::fill_n(need_strain.data(), nall, 0.0);
+    for (size_t m = 0; m < nfracturing; m++) {
+      const ActivePair<D> &p = ap[fracturing[m].k];
+      need_strain[p.a] = need_strain[p.b] = 1.0;
+    }
+    // with newton on, a pair of an owned and a ghost automaton is on one rank only: the
+    // owners learn what is needed, then the ghosts (with newton off each rank has all pairs
+    // of its own)
+    if (newton_pair) {
+      comm_stage = REV_NEED;
+      comm->reverse_comm(this, 1);
+      comm_stage = FWD_NEED;
+      comm->forward_comm(this, 1);
+    }
+    zero_sums(false, true);
+    for (size_t k = 0; k < nactive; k++) {
+      const ActivePair<D> &p = ap[k];
+      if (need_strain[p.a] == 0.0 && need_strain[p.b] == 0.0) continue;
+      double n[3], qa, qb;
+      pair_geometry<D>(A, p, n, qa, qb);
+      add_strain<D>(A, p, n, tvs[k], qa, qb);
+    }
+    if (newton_pair) {
+      comm_stage = REV_STRESS;
+      rev_stress = 0;
+      rev_de = 1;
+      comm->reverse_comm(this, 6);
+    }
+    for (int i = 0; i < nlocal; i++)
+      depsv[i] = (need_strain[i] != 0.0) ? equivalent_strain(de[i]) : 0.0;
+    comm_stage = FWD_DEPS;
     comm->forward_comm(this, 1);
   }
-  zero_sums(false, true);
-  const PairArrays A = pair_arrays();
-  for (size_t k = 0; k < nactive; k++) {
-    const ActivePair<D> &p = ap[k];
-    if (need_strain[p.a] == 0.0 && need_strain[p.b] == 0.0) continue;
-    double n[3], qa, qb;
-    pair_geometry<D>(A, p, n, qa, qb);
-    add_strain<D>(A, p, n, tvs[k], qa, qb);
-  }
-  if (newton_pair) {
-    comm_stage = REV_STRESS;
-    rev_stress = 0;
-    rev_de = 1;
-    comm->reverse_comm(this, 6);
-  }
-  for (int i = 0; i < nlocal; i++)
-    depsv[i] = (need_strain[i] != 0.0) ? equivalent_strain(de[i]) : 0.0;
-  comm_stage = FWD_DEPS;
-  comm->forward_comm(this, 1);
 
   const int *type = atom->type;
   for (size_t m = 0; m < nfracturing; m++) {

@@ -214,9 +214,6 @@ class PairMCA : public Pair {
   std::vector<Fracturing> fracturing;
   size_t nfracturing = 0;
   std::vector<double> need_strain;    // per automaton: 1 if its strain increment is wanted
-  // the strain-increment tensors are made for every automaton while eps_eq is accumulated,
-  // else with fix mca/bond only for the automata of the pairs that fracture
-  bool strain_on_demand() const { return fix_bond && !strain_wanted; }
 
   // The per-atom arrays and constants the per-pair functions use, taken once per loop: the
   // compiler cannot keep this->atom->... in registers across a pair's stores of doubles (it
