@@ -84,36 +84,20 @@ namespace MCA_NS {
     for (int d = 0; d < 3; ++d) n[d] = (D == 3 || d < 2) ? dx[d] * rinv : 0.0;
   }
 
-  // eq. (5): elongation increment dr = (v_b - v_a).n_mid dt (the kinematic pass needs no more);
-  // also gives the mid-step length rm and 1/rm, which pair_kinematics_mid reuses
-  template <int D>
-  inline double elongation(const double *n, double r, const double *va, const double *vb, double dt,
-                           double &rm, double &rminv)
-  {
-    const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
-    double nm[3];
-    rm = mid_step_length<D>(n, r, dv, dt);
-    rminv = 1.0 / rm;
-    mid_step_direction<D>(n, r, dv, dt, rminv, nm);
-    return dot<D>(dv, nm) * dt;
-  }
-
   // eqs. (5)-(6): dr, and the tangential increment from the contact-point velocity
   //   v_t = (v_b - v_a)_t - (q_a w_a + q_b w_b) x n
-  // n, r: the pair's unit normal and distance; pa, pb: unscaled contact arms d/2 (1 + eps) of
-  // a and b; rminv: the reciprocal of the mid-step length rm, sm = rm / (pa + pb) (the arms'
-  // scale at mid-step; from elongation(), same step). k.n is n (3 components).
+  // n, r: the pair's unit normal and distance; rminv: the reciprocal of the mid-step length
+  // rm = mid_step_length(); qa, qb: the contact arms at mid-step, the unscaled arms
+  // p = d/2 (1 + eps) of a and b scaled by rm / (pa + pb). k.n is n (3 components).
   template <int D>
-  inline void pair_kinematics_mid(const double *n, double r, double rminv, double sm,
-                                  const double *va, const double *vb, const double *wa,
-                                  const double *wb, double pa, double pb, double dt,
-                                  PairKinematics &k)
+  inline void pair_kinematics_mid(const double *n, double r, double rminv, const double *va,
+                                  const double *vb, const double *wa, const double *wb, double qa,
+                                  double qb, double dt, PairKinematics &k)
   {
     for (int d = 0; d < 3; ++d) k.n[d] = (D == 3 || d < 2) ? n[d] : 0.0;
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     double nm[3];
     mid_step_direction<D>(n, r, dv, dt, rminv, nm);
-    const double qa = pa * sm, qb = pb * sm;
     const double vn = dot<D>(dv, nm);
     double vt[3];
     if (D == 3) {
@@ -148,7 +132,8 @@ namespace MCA_NS {
     unit_normal<D>(dx, r, n);
     const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
     const double rm = mid_step_length<D>(n, r, dv, dt);
-    pair_kinematics_mid<D>(n, r, 1.0 / rm, rm / (pa + pb), va, vb, wa, wb, pa, pb, dt, k);
+    const double sm = rm / (pa + pb);
+    pair_kinematics_mid<D>(n, r, 1.0 / rm, va, vb, wa, wb, pa * sm, pb * sm, dt, k);
   }
 
   // Pair stiffness and weights of eqs. (5)-(6), a = 2G, d = diameter:

@@ -3,8 +3,8 @@
 
    One time step (spec section 3), inside compute():
      pass 0  kinematic_pass(): record management (initial links, new contacts,
-             separation), the active pairs; volumetric_strain(): d theta of each
-             automaton (reverse comm, forward comm)
+             separation), the active pairs; motion_pass(): each pair's motion over the
+             step, d theta of each automaton (reverse comm, forward comm)
      pass 1  force_pass(): increment_loop(), elastic increments (5)-(6) with
              B = (K - 2G/3) d theta and the contact law; force_loop(), forces,
              torques, the strain-increment tensor (if wanted)
@@ -746,7 +746,7 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
     }
   }
   nactive = na;
-  if (update_state) volumetric_strain<D>();
+  if (update_state) motion_pass<D>();
   // in setup d theta is zero: nothing below changes the state
   if (force->newton_pair && update_state) {
     comm_stage = REV_DTHETA;
@@ -763,22 +763,26 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
 }
 
 /* ----------------------------------------------------------------------
-   the volumetric strain increments of this step's pairs (a loop of its own: each pair's
-   chain of sqrt and divisions is long, and short loop bodies let the processor overlap
-   more pairs). d theta = tr de: the tangential part of de (7) has no trace, so the
-   elongation is all it needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0, with the
-   contact arms q = p r / (pa + pb) of contact_arms()
+   the motion of this step's pairs over the step (pair_motion: elongation increment,
+   contact-point velocity, 3D twist, kept for the increments (5)-(6)) and from it the
+   volumetric strain increments. d theta = tr de: the tangential part of de (7) has no trace,
+   so the elongation is all it needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0, with the
+   contact arms q = p r / (pa + pb) of contact_arms(). A loop of its own (each pair's chain
+   of sqrt and divisions is long, and short loop bodies let the processor overlap more pairs)
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::volumetric_strain()
+template <int D> void PairMCA::motion_pass()
 {
-  const Rows<3> v(atom->v);
-  const double *radius = atom->radius;
-  const double dt = update->dt;
-  const double face = cell.face;
+  const PairArrays A = pair_arrays();
+  const double *radius = A.radius;
+  const double dt = A.dt;
+  const double face = A.face;
   const ActivePair<D> *ap = active<D>().data();
-  if (midstep.size() < nactive) midstep.resize(active<D>().size());
-  MidStep *ms = midstep.data();
+  if (trial_vt<D>().size() < nactive) trial_vt<D>().resize(active<D>().size());
+  TrialVelocity<D> *tvs = trial_vt<D>().data();
+  if (D == 3 && twists.size() < nactive) twists.resize(active<D>().size());
+  double *tw = twists.data();
+  double tw2 = 0.0;    // (2D: no twist)
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
     const ActivePair<D> &p = ap[k];
@@ -787,10 +791,13 @@ template <int D> void PairMCA::volumetric_strain()
     const double r0 = radius[a] + radius[b];
     const double pa = radius[a] * (1.0 + h[H_EPSA]), pb = radius[b] * (1.0 + h[H_EPSB]);
     const double pinv = 1.0 / (pa + pb);
-    double rm;
+    const double dv[3] = {A.v[b][0] - A.v[a][0], A.v[b][1] - A.v[a][1],
+                          D == 3 ? A.v[b][2] - A.v[a][2] : 0.0};
+    const double rm = mid_step_length<D>(p.n, p.r, dv, dt);
+    const double sm = rm * pinv;
     // S0 / r0 = face r0
-    const double w = face * r0 * elongation<D>(p.n, p.r, v[a], v[b], dt, rm, ms[k].rminv);
-    ms[k].sm = rm * pinv;
+    const double w =
+        face * r0 * pair_motion<D>(A, p, 1.0 / rm, pa * sm, pb * sm, tvs[k], D == 3 ? tw[k] : tw2);
     const double qa = pa * (p.r * pinv), qb = pb * (p.r * pinv);
     dtheta[a] += w * qa * invvol[a];
     dtheta[b] += w * qb * invvol[b];
@@ -819,55 +826,75 @@ PairMCA::PairArrays PairMCA::pair_arrays() const
 }
 
 /* ----------------------------------------------------------------------
-   eqs. (5)-(6) for one pair: rotate the tangential tractions with the pair, add the
-   normal and tangential increments, then the contact law (compression only, Coulomb)
+   the relative motion of one pair over the step for eqs. (5)-(6): the contact-point
+   tangential velocity and (3D) the twist, the angle w.n dt of the pair's mean spin about n,
+   into tv and twist; returns the elongation increment (also in tv). rminv: 1 / the mid-step
+   length, qa, qb: the contact arms at mid-step (pair_kinematics_mid)
 ------------------------------------------------------------------------- */
 
 template <int D>
-MCA_ALWAYS_INLINE void PairMCA::increment_pair(const PairArrays &A, const ActivePair<D> &p,
-                                               const MidStep &ms, PairKinematics &kin)
+MCA_ALWAYS_INLINE double PairMCA::pair_motion(const PairArrays &A, const ActivePair<D> &p,
+                                              double rminv, double qa, double qb,
+                                              TrialVelocity<D> &tv, double &twist)
 {
   const Rows<3> &v = A.v, &omega = A.omega;
   const int a = p.a, b = p.b;
+  PairKinematics kin;
+  pair_kinematics_mid<D>(p.n, p.r, rminv, v[a], v[b], omega[a], omega[b], qa, qb, A.dt, kin);
+  for (int d = 0; d < D; d++) tv.v[d] = kin.vt[d];
+  tv.dr = kin.dr;
+  if (D == 3) {
+    const double ws[3] = {omega[a][0] + omega[b][0], omega[a][1] + omega[b][1],
+                          omega[a][2] + omega[b][2]};
+    twist = 0.5 * A.dt * dot<3>(ws, p.n);
+  }
+  return kin.dr;
+}
+
+/* ----------------------------------------------------------------------
+   eqs. (5)-(6) for one pair from its motion (pair_motion): rotate the tangential tractions
+   with the pair, add the normal and tangential increments, then the contact law
+   (compression only, Coulomb)
+------------------------------------------------------------------------- */
+
+template <int D>
+MCA_ALWAYS_INLINE void PairMCA::update_record(const PairArrays &A, const ActivePair<D> &p,
+                                              const TrialVelocity<D> &tv, double twist)
+{
+  const int a = p.a, b = p.b;
   const int ta = A.type[a], tb = A.type[b];
-  const double ra = A.radius[a], rb = A.radius[b];
   double *h = p.h;
   double *taul = &h[H_TAUL], *tauc = &h[h_tauc<D>()];
   const double klink = h[H_KLINK];
   // the linked part's traction lives while k_link > 0, the contact part's while
   // k_link < 1 (a contact part appears stress-free when a link starts to break)
   const bool linked = klink > 0.0, contact = klink < 1.0;
+  const double *n = p.n;
   const double dt = A.dt;
-
-  pair_kinematics_mid<D>(p.n, p.r, ms.rminv, ms.sm, v[a], v[b], omega[a], omega[b],
-                         ra * (1.0 + h[H_EPSA]), rb * (1.0 + h[H_EPSB]), dt, kin);
   // eq. (6), 3D: tau follows the contact plane and the pair's spin about n. (2D keeps
   // tau as its component along t = z x n, which turns with the pair by itself.)
   if (D == 3) {
-    const double ws[3] = {omega[a][0] + omega[b][0], omega[a][1] + omega[b][1],
-                          omega[a][2] + omega[b][2]};
-    const double twist = 0.5 * dt * dot<3>(ws, kin.n);
-    if (linked) rotate_tangential<3>(taul, kin.n, twist);
-    if (contact) rotate_tangential<3>(tauc, kin.n, twist);
+    if (linked) rotate_tangential<3>(taul, n, twist);
+    if (contact) rotate_tangential<3>(tauc, n, twist);
   }
 
   // eq. (5) with the current-step mean-stress term B = (K - 2G/3) d theta
-  const PairLaw law = law_of(ta, tb, ra, rb);
+  const PairLaw law = law_of(ta, tb, A.radius[a], A.radius[b]);
   const double Ba = lam[ta] * A.dtheta[a], Bb = lam[tb] * A.dtheta[b];
-  const double dsig = normal_increment(law, kin.dr, Ba, Bb);
+  const double dsig = normal_increment(law, tv.dr, Ba, Bb);
   h[H_EPSA] += strain_share(dsig, Ba, inv2G[ta]);
   h[H_EPSB] += strain_share(dsig, Bb, inv2G[tb]);
   h[H_SIGMA] += dsig;
-  // eq. (6)
+  // eq. (6), the tangential increment dl = v_t dt
   if (D == 2) {
-    const double dls = -kin.dl[0] * kin.n[1] + kin.dl[1] * kin.n[0];    // dl . t
+    const double dls = -(tv.v[0] * dt) * n[1] + (tv.v[1] * dt) * n[0];    // dl . t
     if (linked) taul[0] += law.kt * dls;
     if (contact) tauc[0] += law.kt * dls;
   } else {
     if (linked)
-      for (int d = 0; d < 3; d++) taul[d] += law.kt * kin.dl[d];
+      for (int d = 0; d < 3; d++) taul[d] += law.kt * (tv.v[d] * dt);
     if (contact)
-      for (int d = 0; d < 3; d++) tauc[d] += law.kt * kin.dl[d];
+      for (int d = 0; d < 3; d++) tauc[d] += law.kt * (tv.v[d] * dt);
   }
   if (contact) contact_law<D>(h, mu[ta][tb]);
 }
@@ -1213,35 +1240,27 @@ template <int D> void PairMCA::prepare_increments(bool staged)
 }
 
 /* ----------------------------------------------------------------------
-   the increments (5)-(6) of this step's pairs and (if wanted) the strain-increment tensors;
-   the contact-point velocities kept for force_loop (staged: every pair's, for the
-   correction pass too; fused: those of the pairs with a contact part). A loop of its own:
-   a pair's chain of dependent operations is long, and short loop bodies let the processor
-   overlap more pairs (bench/README.md).
+   the increments (5)-(6) of this step's pairs: first every pair's motion (its elongation
+   increment and contact-point velocity, kept for force_loop and the correction pass, and
+   in 3D its twist), then the records. Loops of their own: a pair's chain of dependent
+   operations is long, and short loop bodies let the processor overlap more pairs
+   (bench/README.md).
 ------------------------------------------------------------------------- */
 
 template <int D> void PairMCA::increment_loop(const PairArrays &A, bool staged)
 {
-  const bool keep_all = staged || strain_wanted;
   const ActivePair<D> *ap = active<D>().data();
-  const MidStep *ms = midstep.data();
-  TrialVelocity<D> *tvs = trial_vt<D>().data();
-  PairKinematics kin;
+  const TrialVelocity<D> *tvs = trial_vt<D>().data();
+  const double *tw = twists.data();
   const size_t np = nactive;
   for (size_t k = 0; k < np; k++) {
     const ActivePair<D> &p = ap[k];
-    const double klink = p.h[H_KLINK];
-    const bool contact = klink < 1.0;
     if (staged) {
+      const double klink = p.h[H_KLINK];
       pair_atoms[k] = {p.a, p.b};
-      if (klink > 0.0 && contact && fix_bond) partial[npartial++] = static_cast<int>(k);
+      if (klink > 0.0 && klink < 1.0 && fix_bond) partial[npartial++] = static_cast<int>(k);
     }
-    increment_pair<D>(A, p, ms[k], kin);
-    if (keep_all || contact) {
-      TrialVelocity<D> &tv = tvs[k];
-      for (int d = 0; d < D; d++) tv.v[d] = kin.vt[d];
-      tv.dr = kin.dr;
-    }
+    update_record<D>(A, p, tvs[k], D == 3 ? tw[k] : 0.0);
   }
 }
 
@@ -1846,13 +1865,14 @@ void *PairMCA::extract(const char *str, int &dim)
 double PairMCA::memory_usage()
 {
   // per-automaton scratch: de, stress, tens (6 each), counts (4), dtheta, theta, invvol, Mfac,
-  // smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their contact-point
-  // velocities and (staged step) their automata and the list of those with a contact part
+  // smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their
+  // contact-point velocities and (3D) twists, and (staged step) their automata and the list
+  // of the partly linked ones
   const double atoms =
       static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 8) * sizeof(double) + sizeof(char));
   const double pairs = static_cast<double>(active2.capacity()) * sizeof(ActivePair<2>) +
       static_cast<double>(active3.capacity()) * sizeof(ActivePair<3>) +
-      static_cast<double>(midstep.capacity()) * sizeof(MidStep) +
+      static_cast<double>(twists.capacity()) * sizeof(double) +
       static_cast<double>(trial_vt2.capacity()) * sizeof(TrialVelocity<2>) +
       static_cast<double>(trial_vt3.capacity()) * sizeof(TrialVelocity<3>) +
       static_cast<double>(pair_atoms.capacity()) * sizeof(PairAtoms) +

@@ -159,13 +159,8 @@ class PairMCA : public Pair {
     double r;       // distance |x_b - x_a|
     double n[D];    // unit vector a -> b, (x_b - x_a) / r (x_b - x_a is r n)
   };
-  // each pair's mid-step values of the step (volumetric_strain, real steps only) for the
-  // increments: a stream of their own, so that the active pairs are written once a step
-  struct MidStep {
-    double rminv;    // reciprocal of the mid-step length rm
-    double sm;       // rm / (pa + pb): the contact arms' scale at mid-step
-  };
-  std::vector<MidStep> midstep;
+  // 3D: each pair's twist, the angle of its mean spin about n over the step (motion_pass)
+  std::vector<double> twists;
   // the first nactive entries of the list of the dimension are this step's pairs
   std::vector<ActivePair<2>> active2;
   std::vector<ActivePair<3>> active3;
@@ -179,11 +174,10 @@ class PairMCA : public Pair {
   }
   template <int D> std::vector<ActivePair<D>> &active() { return of_dim<D>(active2, active3); }
   size_t nactive = 0;
-  // each pair's contact-point tangential velocity and elongation increment of the step, for
-  // the force loop's strain-increment tensor and the contact part's viscous traction, and
-  // (staged step) for the correction pass, which remakes the trial force of the pairs it
-  // changes; kept for every pair in the staged step or while the strain is wanted, else for
-  // the pairs with a contact part (the on-demand stress tensor uses them); D components
+  // each pair's contact-point tangential velocity and elongation increment of the step
+  // (motion_pass, real steps), for the increments (5)-(6), the force loop's strain-increment
+  // tensor and the contact part's viscous traction, and (staged step) for the correction
+  // pass, which remakes the trial force of the pairs it changes; D components
   template <int D> struct TrialVelocity {
     double v[D];
     double dr;
@@ -238,7 +232,7 @@ class PairMCA : public Pair {
   void set_type_parameters();
   template <int D> void step(bool update_state, bool staged);
   template <int D> void kinematic_pass(bool update_state);
-  template <int D> void volumetric_strain();
+  template <int D> void motion_pass();
   template <int D> void increment_pass();
   template <int D> void prepare_increments(bool staged);
   template <int D> void increment_loop(const PairArrays &A, bool staged);
@@ -275,8 +269,11 @@ class PairMCA : public Pair {
   bool uniform_radius = false;
   // one pair (shared by the fused and staged passes)
   template <int D>
-  void increment_pair(const PairArrays &A, const ActivePair<D> &p, const MidStep &ms,
-                      MCA_NS::PairKinematics &kin);
+  double pair_motion(const PairArrays &A, const ActivePair<D> &p, double rminv, double qa,
+                     double qb, TrialVelocity<D> &tv, double &twist);
+  template <int D>
+  void update_record(const PairArrays &A, const ActivePair<D> &p, const TrialVelocity<D> &tv,
+                     double twist);
   template <int D> void contact_law(double *h, double mu_ab);
   template <int D>
   void traction_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
