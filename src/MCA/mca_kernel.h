@@ -211,17 +211,26 @@ namespace MCA_NS {
     return true;
   }
 
-  // eq. (7): s += w sym(n (x) f), w = q / Omega
+  // eq. (7): one face's share of both automata's tensors, s_a += w_a T and s_b += w_b T with
+  // T = sym(n (x) f) (made once), w = q / Omega
   template <int D>
-  inline void add_face_tensor(double *s, double w, const double *n, const double *f)
+  inline void add_face_tensors(double *sa, double wa, double *sb, double wb, const double *n,
+                               const double *f)
   {
-    s[0] += w * n[0] * f[0];
-    s[1] += w * n[1] * f[1];
-    s[3] += 0.5 * w * (n[0] * f[1] + n[1] * f[0]);
+    constexpr int NT = (D == 3) ? 6 : 4;    // xx yy zz xy (xz yz)
+    double t[6];
+    t[0] = n[0] * f[0];
+    t[1] = n[1] * f[1];
+    t[2] = (D == 3) ? n[2] * f[2] : 0.0;
+    t[3] = 0.5 * (n[0] * f[1] + n[1] * f[0]);
     if (D == 3) {
-      s[2] += w * n[2] * f[2];
-      s[4] += 0.5 * w * (n[0] * f[2] + n[2] * f[0]);
-      s[5] += 0.5 * w * (n[1] * f[2] + n[2] * f[1]);
+      t[4] = 0.5 * (n[0] * f[2] + n[2] * f[0]);
+      t[5] = 0.5 * (n[1] * f[2] + n[2] * f[1]);
+    }
+    for (int k = 0; k < NT; ++k) {
+      if (D == 2 && k == 2) continue;
+      sa[k] += wa * t[k];
+      sb[k] += wb * t[k];
     }
   }
 

@@ -959,8 +959,7 @@ inline void PairMCA::add_strain(const PairArrays &A, const ActivePair<D> &p, con
   const double dt = A.dt;
   const double e[3] = {tv.dr * n[0] + tv.v[0] * dt, tv.dr * n[1] + tv.v[1] * dt,
                        D == 3 ? tv.dr * n[2] + tv.v[D - 1] * dt : 0.0};
-  add_face_tensor<D>(A.de[p.a], w * qa * A.invvol[p.a], n, e);
-  add_face_tensor<D>(A.de[p.b], w * qb * A.invvol[p.b], n, e);
+  add_face_tensors<D>(A.de[p.a], w * qa * A.invvol[p.a], A.de[p.b], w * qb * A.invvol[p.b], n, e);
 }
 
 /* ----------------------------------------------------------------------
@@ -1073,8 +1072,7 @@ inline void PairMCA::apply_pair_force(const PairArrays &A, const ActivePair<D> &
       torque[b][2] += qb * nxF[2];
   }
   if (TENSOR) {
-    add_face_tensor<D>(A.stress[a], qa * A.invvol[a], n, F);
-    add_face_tensor<D>(A.stress[b], qb * A.invvol[b], n, F);
+    add_face_tensors<D>(A.stress[a], qa * A.invvol[a], A.stress[b], qb * A.invvol[b], n, F);
   }
 }
 
@@ -1151,8 +1149,7 @@ template <int D> void PairMCA::stress_from_pairs()
     const ActivePair<D> &p = ap[k];
     double n[3], qa, qb, F[3];
     record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
-    add_face_tensor<D>(A.stress[p.a], qa * A.invvol[p.a], n, F);
-    add_face_tensor<D>(A.stress[p.b], qb * A.invvol[p.b], n, F);
+    add_face_tensors<D>(A.stress[p.a], qa * A.invvol[p.a], A.stress[p.b], qb * A.invvol[p.b], n, F);
   }
   if (force->newton_pair) {
     rev_de = 0;
