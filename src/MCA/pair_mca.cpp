@@ -1237,11 +1237,9 @@ template <int D> void PairMCA::prepare_increments(bool staged)
 }
 
 /* ----------------------------------------------------------------------
-   the increments (5)-(6) of this step's pairs: first every pair's motion (its elongation
-   increment and contact-point velocity, kept for force_loop and the correction pass, and
-   in 3D its twist), then the records. Loops of their own: a pair's chain of dependent
-   operations is long, and short loop bodies let the processor overlap more pairs
-   (bench/README.md).
+   the increments (5)-(6) of this step's records from the pairs' motion (motion_pass). A
+   loop of its own: a pair's chain of dependent operations is long, and short loop bodies
+   let the processor overlap more pairs (bench/README.md).
 ------------------------------------------------------------------------- */
 
 template <int D> void PairMCA::increment_loop(const PairArrays &A, bool staged)
