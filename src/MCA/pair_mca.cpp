@@ -681,6 +681,9 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
   for (int ii = 0; ii < list->inum; ii++) maxpairs += list->numneigh[list->ilist[ii]];
   std::vector<ActivePair<D>> &active = this->active<D>();
   if (active.size() < maxpairs) active.resize(maxpairs + maxpairs / 8);
+  // the per-pair streams of the step, as long as the active pairs
+  if (trial_vt<D>().size() < active.size()) trial_vt<D>().resize(active.size());
+  if (D == 3 && twists.size() < active.size()) twists.resize(active.size());
   ActivePair<D> *ap = active.data();
   size_t na = 0;    // (a local count: the member would be stored and reloaded per pair)
 
@@ -778,9 +781,7 @@ template <int D> void PairMCA::motion_pass()
   const double dt = A.dt;
   const double face = A.face;
   const ActivePair<D> *ap = active<D>().data();
-  if (trial_vt<D>().size() < nactive) trial_vt<D>().resize(active<D>().size());
   TrialVelocity<D> *tvs = trial_vt<D>().data();
-  if (D == 3 && twists.size() < nactive) twists.resize(active<D>().size());
   double *tw = twists.data();
   double tw2 = 0.0;    // (2D: no twist)
   const size_t np = nactive;
@@ -1228,7 +1229,6 @@ template <int D> void PairMCA::increment_pass()
 template <int D> void PairMCA::prepare_increments(bool staged)
 {
   const size_t cap = active<D>().size();
-  if (trial_vt<D>().size() < nactive) trial_vt<D>().resize(cap);
   if (staged && pair_atoms.size() < nactive) {
     pair_atoms.resize(cap);
     partial.resize(cap);
