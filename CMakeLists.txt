@@ -8,7 +8,7 @@
 #
 # Builds: lmp and shared liblammps with MCA compiled in, the plugin mcaplugin.so from the
 # same sources, the LAMMPS Python module (build/python), and the tests (tests/).
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)    # set_source_files_properties(TARGET_DIRECTORY)
 project(lammps-mca VERSION 0.1 LANGUAGES C CXX)
 
 if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
@@ -26,6 +26,7 @@ option(MCA_BUILD_PLUGIN "Build the MCA plugin mcaplugin.so" ON)
 option(MCA_BUILD_TESTS "Build the MCA tests (needs GoogleTest and MCA_BUILD_LAMMPS)" ON)
 option(MCA_PLAIN_LAMMPS "Build a plain LAMMPS (no MCA) to test the plugin in" ON)
 option(MCA_SANITIZE "Compile the MCA sources and tests with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(MCA_ISA_CLONES "Compile pair mca's hot loops also for x86-64-v4 (AVX-512), chosen at load time (GCC, x86-64 Linux)" ON)
 option(MCA_FUZZ "Build the material-file fuzz harness (clang++ with libFuzzer)" ON)
 set(MCA_LAMMPS_FLAVOUR "trixie" CACHE STRING "Default LAMMPS source when LAMMPS_SOURCE_DIR is unset: trixie or unstable")
 set_property(CACHE MCA_LAMMPS_FLAVOUR PROPERTY STRINGS trixie unstable)
@@ -68,7 +69,14 @@ list(REMOVE_ITEM MCA_SOURCES ${MCA_SOURCE_DIR}/mca_plugin.cpp)
 # GCC's SLP vectoriser packs pairs of scalar stores of the pair kernels into 16-byte reloads
 # that stall on store forwarding (perf annotate: the top samples of increment_pair); without
 # it pair mca runs ~10% faster with bitwise the same results (bench/README.md)
-set(MCA_WARNINGS -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
+# -ffp-contract=off: no fused multiply-adds (-std=gnu++17 would allow them), so that the
+# x86-64 and x86-64-v4 variants of the hot loops (MCA_ISA_CLONES, mca_kernel.h) and every
+# build of the package do the same arithmetic
+set(MCA_SOURCE_FLAGS -Wall -Wextra $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
+if(NOT MCA_ISA_CLONES OR MCA_SANITIZE)
+  list(APPEND MCA_SOURCE_FLAGS -DMCA_NO_ISA_CLONES)
+endif()
 
 # LAMMPS build settings shared by the MCA build and the plain (plugin host) build.
 set(MCA_LAMMPS_PACKAGES GRANULAR BPM KSPACE PLUGIN)    # KSPACE: FFTW3 as the FFT library
@@ -110,8 +118,10 @@ if(MCA_BUILD_LAMMPS)
       -fno-omit-frame-pointer)
     target_link_options(lammps PUBLIC -fsanitize=address,undefined)
   endif()
-  set_source_files_properties(${MCA_SOURCES} PROPERTIES COMPILE_OPTIONS
-    "${MCA_WARNINGS};${MCA_SANITIZE_FLAGS}")
+  # (TARGET_DIRECTORY: the lammps target is made in the subdirectory, where properties set
+  # here without it are not seen)
+  set_source_files_properties(${MCA_SOURCES} TARGET_DIRECTORY lammps PROPERTIES COMPILE_OPTIONS
+    "${MCA_SOURCE_FLAGS};${MCA_SANITIZE_FLAGS}")
   list(APPEND CMAKE_MODULE_PATH ${LAMMPS_SOURCE_DIR}/cmake/Modules)
   include(StyleHeaderUtils)
   RegisterStyles(${MCA_SOURCE_DIR})
@@ -142,7 +152,7 @@ if(MCA_BUILD_PLUGIN)
   # LAMMPS that loads the plugin provides every LAMMPS symbol.
   target_include_directories(mcaplugin PRIVATE ${LAMMPS_SOURCE_DIR}/src ${MCA_SOURCE_DIR})
   target_compile_definitions(mcaplugin PRIVATE LAMMPS_SMALLBIG)
-  target_compile_options(mcaplugin PRIVATE ${MCA_WARNINGS})
+  target_compile_options(mcaplugin PRIVATE ${MCA_SOURCE_FLAGS})
   target_link_libraries(mcaplugin PRIVATE MPI::MPI_CXX)
   set_target_properties(mcaplugin PROPERTIES PREFIX "" SUFFIX ".so"
     LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugin)

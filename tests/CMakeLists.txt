@@ -60,6 +60,19 @@ if(MCA_SANITIZE)
 endif()
 set_tests_properties(mca_python PROPERTIES ENVIRONMENT "${_pyenv}")
 
+# the MCA sources' own compile options (set in the top directory for the lammps target of a
+# subdirectory) reach liblammps's MCA objects: in the sanitizer build pair mca is
+# instrumented (the LAMMPS core is not, so the ASan references come from MCA code); with the
+# x86-64-v4 clones on, liblammps holds them
+if(MCA_SANITIZE)
+  add_test(NAME mca_build_flags COMMAND sh -c "nm -u \"$1\" | grep -q __asan_report_load8"
+    sh $<TARGET_FILE:lammps>)
+elseif(MCA_ISA_CLONES AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64")
+  add_test(NAME mca_build_flags COMMAND sh -c
+    "nm -C \"$1\" | grep -q 'PairMCA::motion_pass<3>() .clone .arch_x86_64_v4.'"
+    sh $<TARGET_FILE:lammps>)
+endif()
+
 # the plugin in a plain LAMMPS (no MCA compiled in): plugin load and LAMMPS_PLUGIN_PATH
 if(MCA_PLAIN_LAMMPS AND MCA_BUILD_PLUGIN)
   add_test(NAME mca_plugin COMMAND ${CMAKE_COMMAND} -DLMP=${MCA_PLAIN_LMP} -DREF_LMP=$<TARGET_FILE:lmp>

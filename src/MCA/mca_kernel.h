@@ -23,6 +23,20 @@
 #define MCA_ALWAYS_INLINE inline
 #endif
 
+// The per-pair and per-automaton loops of pair mca are compiled twice, for x86-64 and for
+// x86-64-v4 (AVX-512: 32 vector registers, so fewer spills in the long loop bodies); the
+// loader picks the variant for the CPU (GCC function multiversioning, an ifunc per loop).
+// The MCA sources compile with -ffp-contract=off (CMakeLists.txt): no fused multiply-adds,
+// so both variants do the same IEEE operations and give bitwise the same results
+// (bench/README.md, session 12). MCA_NO_ISA_CLONES (CMake MCA_ISA_CLONES=OFF, and the
+// sanitizer build) keeps one variant.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(MCA_NO_ISA_CLONES)
+#define MCA_HOT_LOOP __attribute__((target_clones("default", "arch=x86-64-v4")))
+#else
+#define MCA_HOT_LOOP
+#endif
+
 namespace LAMMPS_NS {
 namespace MCA_NS {
 

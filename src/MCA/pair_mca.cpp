@@ -663,7 +663,7 @@ static inline void contact_arms(const double *h, double ra, double rb, double r,
    de^i = (1/Omega_i) sum_j S0_ij q_ij n (x) [de_ij n + dgamma_ij]   (spec section 4)
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::kinematic_pass(bool update_state)
+template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
 {
   const Rows<3> x(atom->x);
   double *radius = atom->radius;
@@ -774,7 +774,7 @@ template <int D> void PairMCA::kinematic_pass(bool update_state)
    of sqrt and divisions is long, and short loop bodies let the processor overlap more pairs)
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::motion_pass()
+template <int D> MCA_HOT_LOOP void PairMCA::motion_pass()
 {
   const PairArrays A = pair_arrays();
   const double *radius = A.radius;
@@ -1138,7 +1138,7 @@ double **PairMCA::current_store()
 
 // eq. (7) from the last step's pairs: their records, normals, arms and (contact parts) the
 // contact-point velocities; the same forces the fused pass applied
-template <int D> void PairMCA::stress_from_pairs()
+template <int D> MCA_HOT_LOOP void PairMCA::stress_from_pairs()
 {
   const int nlocal = atom->nlocal;
   zero_sums(true, false);
@@ -1242,7 +1242,7 @@ template <int D> void PairMCA::prepare_increments(bool staged)
    let the processor overlap more pairs (bench/README.md).
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::increment_loop(const PairArrays &A, bool staged)
+template <int D> MCA_HOT_LOOP void PairMCA::increment_loop(const PairArrays &A, bool staged)
 {
   const ActivePair<D> *ap = active<D>().data();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
@@ -1264,7 +1264,8 @@ template <int D> void PairMCA::increment_loop(const PairArrays &A, bool staged)
    shares of the automata's tensors (7)); tally: the pairs' energy; virial
 ------------------------------------------------------------------------- */
 
-template <int D, bool TENSOR> void PairMCA::force_loop(const PairArrays &A, bool tally, bool strain)
+template <int D, bool TENSOR>
+MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool tally, bool strain)
 {
   const double zero[3] = {0.0, 0.0, 0.0};
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
@@ -1308,7 +1309,7 @@ inline void PairMCA::mark_hot(int i)
    the correction pass adds to them.
 ------------------------------------------------------------------------- */
 
-void PairMCA::atom_stage()
+MCA_HOT_LOOP void PairMCA::atom_stage()
 {
   if (force->newton_pair) {
     comm_stage = REV_TRIAL;
@@ -1385,7 +1386,7 @@ template <int D> void PairMCA::force_pass(bool update_state)
    (spec section 3, step 4); energy from the final state
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::correction_pass()
+template <int D> MCA_HOT_LOOP void PairMCA::correction_pass()
 {
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   nfracturing = 0;
@@ -1538,7 +1539,7 @@ template <int D> void PairMCA::fracture_pass()
    area at the first step)
 ------------------------------------------------------------------------- */
 
-void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
+MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
 {
   ncompute++;
   // in the staged step de was completed (reverse-communicated) before the return; the
