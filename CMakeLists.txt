@@ -68,7 +68,8 @@ file(GLOB MCA_SOURCES CONFIGURE_DEPENDS ${MCA_SOURCE_DIR}/[^.]*.cpp)
 list(REMOVE_ITEM MCA_SOURCES ${MCA_SOURCE_DIR}/mca_plugin.cpp)
 # GCC's SLP vectoriser packs pairs of scalar stores of the pair kernels into 16-byte reloads
 # that stall on store forwarding (perf annotate: the top samples of increment_pair); without
-# it pair mca runs ~10% faster with bitwise the same results (bench/README.md)
+# it pair mca executes 1.4% fewer instructions with bitwise the same results (session 12;
+# the -10% of session 4 was not this flag's, bench/README.md)
 # -ffp-contract=off: no fused multiply-adds (-std=gnu++17 would allow them), so that the
 # x86-64 and x86-64-v4 variants of the hot loops (MCA_ISA_CLONES, mca_kernel.h) and every
 # build of the package do the same arithmetic
