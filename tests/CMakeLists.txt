@@ -67,7 +67,8 @@ set_tests_properties(mca_python PROPERTIES ENVIRONMENT "${_pyenv}")
 if(MCA_SANITIZE)
   add_test(NAME mca_build_flags COMMAND sh -c "nm -u \"$1\" | grep -q __asan_report_load8"
     sh $<TARGET_FILE:lammps>)
-elseif(MCA_ISA_CLONES AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64")
+elseif(MCA_ISA_CLONES AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64"
+       AND CMAKE_SYSTEM_NAME STREQUAL "Linux")    # the guard of MCA_HOT_LOOP, mca_kernel.h
   add_test(NAME mca_build_flags COMMAND sh -c
     "nm -C \"$1\" | grep -q 'PairMCA::motion_pass<3>() .clone .arch_x86_64_v4.'"
     sh $<TARGET_FILE:lammps>)
