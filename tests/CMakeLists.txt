@@ -70,7 +70,7 @@ if(MCA_SANITIZE)
 elseif(MCA_ISA_CLONES AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64"
        AND CMAKE_SYSTEM_NAME STREQUAL "Linux")    # the guard of MCA_HOT_LOOP, mca_kernel.h
   add_test(NAME mca_build_flags COMMAND sh -c
-    "nm -C \"$1\" | grep -q 'PairMCA::motion_pass<3>() .clone .arch_x86_64_v4.'"
+    "nm -C \"$1\" | grep -q 'PairMCA::motion_pass<3>(.*) .clone .arch_x86_64_v4.'"
     sh $<TARGET_FILE:lammps>)
 endif()
 

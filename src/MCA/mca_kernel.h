@@ -225,10 +225,14 @@ namespace MCA_NS {
     return true;
   }
 
-  // eq. (7): one face's share of both automata's tensors, s_a += w_a T and s_b += w_b T with
-  // T = sym(n (x) f) (made once), w = q / Omega
+  // eq. (7), one face's share of both automata's tensors: the face moments
+  //   m_a += q_a M, m_b += q_b M,   M = (n0 f0, n1 f1, n2 f2, n0 f1 + n1 f0, n0 f2 + n2 f0,
+  //                                      n1 f2 + n2 f1)
+  // (xx yy zz xy xz yz; 2D: no zz, xz, yz). The factors common to all faces of an automaton,
+  // 1 / Omega and the 1/2 of the symmetric part, are applied once per automaton
+  // (tensor_from_moments): the pair loops need no per-automaton gathers for them
   template <int D>
-  inline void add_face_tensors(double *sa, double wa, double *sb, double wb, const double *n,
+  inline void add_face_moments(double *ma, double qa, double *mb, double qb, const double *n,
                                const double *f)
   {
     constexpr int NT = (D == 3) ? 6 : 4;    // xx yy zz xy (xz yz)
@@ -236,16 +240,30 @@ namespace MCA_NS {
     t[0] = n[0] * f[0];
     t[1] = n[1] * f[1];
     t[2] = (D == 3) ? n[2] * f[2] : 0.0;
-    t[3] = 0.5 * (n[0] * f[1] + n[1] * f[0]);
+    t[3] = n[0] * f[1] + n[1] * f[0];
     if (D == 3) {
-      t[4] = 0.5 * (n[0] * f[2] + n[2] * f[0]);
-      t[5] = 0.5 * (n[1] * f[2] + n[2] * f[1]);
+      t[4] = n[0] * f[2] + n[2] * f[0];
+      t[5] = n[1] * f[2] + n[2] * f[1];
     }
     for (int k = 0; k < NT; ++k) {
       if (D == 2 && k == 2) continue;
-      sa[k] += wa * t[k];
-      sb[k] += wb * t[k];
+      ma[k] += qa * t[k];
+      mb[k] += qb * t[k];
     }
+  }
+
+  // eq. (7): an automaton's tensor (1/Omega) sum_j q sym(n (x) f) from its face moments m
+  // (add_face_moments), w = 1 / Omega; twod: zz, xz and yz are zero (the caller sets a
+  // plane-strain zz)
+  inline void tensor_from_moments(const double *m, double w, bool twod, double *s)
+  {
+    const double hw = 0.5 * w;
+    s[0] = w * m[0];
+    s[1] = w * m[1];
+    s[2] = twod ? 0.0 : w * m[2];
+    s[3] = hw * m[3];
+    s[4] = twod ? 0.0 : hw * m[4];
+    s[5] = twod ? 0.0 : hw * m[5];
   }
 
   inline double tensor_mean(const double *s)

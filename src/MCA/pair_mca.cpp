@@ -4,10 +4,12 @@
    One time step (spec section 3), inside compute():
      pass 0  kinematic_pass(): record management (initial links, new contacts,
              separation), the active pairs; motion_pass(): each pair's motion over the
-             step, d theta of each automaton (reverse comm, forward comm)
+             step, d theta of each automaton (reverse comm, forward comm); the motion of
+             each block of PAIR_BLOCK pairs is made as soon as the block is found
      pass 1  force_pass(): increment_loop(), elastic increments (5)-(6) with
              B = (K - 2G/3) d theta and the contact law; force_loop(), forces,
-             torques, the strain-increment tensor (if wanted)
+             torques, the strain-increment tensor (if wanted); both loops block by block
+             (for_pair_blocks)
      finish_atoms(): 2D plane-strain sigma_zz, theta, per-automaton store, energy
    With fix mca/plasticity or fix mca/bond pass 1 is staged:
      increment_pass(): increment_loop(), then force_loop() with the trial tensor (7)
@@ -685,7 +687,8 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   if (trial_vt<D>().size() < active.size()) trial_vt<D>().resize(active.size());
   if (D == 3 && twists.size() < active.size()) twists.resize(active.size());
   ActivePair<D> *ap = active.data();
-  size_t na = 0;    // (a local count: the member would be stored and reloaded per pair)
+  size_t na = 0;        // (a local count: the member would be stored and reloaded per pair)
+  size_t nmoved = 0;    // the pairs before it have their motion made (for_pair_blocks)
 
   const double tol2 = (1.0 + link_tol) * (1.0 + link_tol);
 
@@ -747,9 +750,14 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
       // n = (x_b - x_a) / r once here: the later loops need no division for it
       for (int d = 0; d < D; d++) p.n[d] = (flip ? -dij[d] : dij[d]) * rinv;
     }
+    // the motion of each block of new pairs while their records are in cache
+    if (update_state && na - nmoved >= PAIR_BLOCK) {
+      motion_pass<D>(nmoved, na);
+      nmoved = na;
+    }
   }
   nactive = na;
-  if (update_state) motion_pass<D>();
+  if (update_state && na > nmoved) motion_pass<D>(nmoved, na);
   // in setup d theta is zero: nothing below changes the state
   if (force->newton_pair && update_state) {
     comm_stage = REV_DTHETA;
@@ -771,10 +779,11 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
    volumetric strain increments. d theta = tr de: the tangential part of de (7) has no trace,
    so the elongation is all it needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0, with the
    contact arms q = p r / (pa + pb) of contact_arms(). A loop of its own (each pair's chain
-   of sqrt and divisions is long, and short loop bodies let the processor overlap more pairs)
+   of sqrt and divisions is long, and short loop bodies let the processor overlap more pairs),
+   over the pairs k0 <= k < k1, a block the kinematic pass has just found (for_pair_blocks)
 ------------------------------------------------------------------------- */
 
-template <int D> MCA_HOT_LOOP void PairMCA::motion_pass()
+template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
 {
   const PairArrays A = pair_arrays();
   const double *radius = A.radius;
@@ -784,8 +793,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass()
   TrialVelocity<D> *tvs = trial_vt<D>().data();
   double *tw = twists.data();
   double tw2 = 0.0;    // (2D: no twist)
-  const size_t np = nactive;
-  for (size_t k = 0; k < np; k++) {
+  for (size_t k = k0; k < k1; k++) {
     const ActivePair<D> &p = ap[k];
     const int a = p.a, b = p.b;
     const double *h = p.h;
@@ -960,7 +968,7 @@ inline void PairMCA::add_strain(const PairArrays &A, const ActivePair<D> &p, con
   const double dt = A.dt;
   const double e[3] = {tv.dr * n[0] + tv.v[0] * dt, tv.dr * n[1] + tv.v[1] * dt,
                        D == 3 ? tv.dr * n[2] + tv.v[D - 1] * dt : 0.0};
-  add_face_tensors<D>(A.de[p.a], w * qa * A.invvol[p.a], A.de[p.b], w * qb * A.invvol[p.b], n, e);
+  add_face_moments<D>(A.de[p.a], w * qa, A.de[p.b], w * qb, n, e);
 }
 
 /* ----------------------------------------------------------------------
@@ -1033,15 +1041,22 @@ inline void PairMCA::record_force(const PairArrays &A, const ActivePair<D> &p, c
   traction_force<D>(A, p, n, vt, F);
 }
 
-// the summed tensor (7) st of an owned automaton into its store row si (from S_SIGMA); in
-// 2D sigma_zz is state
-static inline void store_tensor(double *si, double *st, bool twod)
+// the tensor (7) of an owned automaton from its summed face moments m into its store row si
+// (from S_SIGMA), w = 1 / Omega; in 2D sigma_zz is state
+static inline void store_tensor(double *si, const double *m, double w, bool twod)
 {
-  if (twod) {
-    st[2] = si[2];
-    st[4] = st[5] = 0.0;
-  }
-  for (int k = 0; k < 6; k++) si[k] = st[k];
+  const double zz = si[2];
+  tensor_from_moments(m, w, twod, si);
+  if (twod) si[2] = zz;
+}
+
+// the equivalent strain increment (eps_eq) of an owned automaton from its strain-increment
+// moments m (add_strain), w = 1 / Omega
+static inline double strain_increment(const double *m, double w, bool twod)
+{
+  double e[6];
+  tensor_from_moments(m, w, twod, e);
+  return equivalent_strain(e);
 }
 
 /* ----------------------------------------------------------------------
@@ -1072,9 +1087,7 @@ inline void PairMCA::apply_pair_force(const PairArrays &A, const ActivePair<D> &
     else
       torque[b][2] += qb * nxF[2];
   }
-  if (TENSOR) {
-    add_face_tensors<D>(A.stress[a], qa * A.invvol[a], A.stress[b], qb * A.invvol[b], n, F);
-  }
+  if (TENSOR) add_face_moments<D>(A.stress[a], qa, A.stress[b], qb, n, F);
 }
 
 /* ----------------------------------------------------------------------
@@ -1150,7 +1163,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::stress_from_pairs()
     const ActivePair<D> &p = ap[k];
     double n[3], qa, qb, F[3];
     record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
-    add_face_tensors<D>(A.stress[p.a], qa * A.invvol[p.a], A.stress[p.b], qb * A.invvol[p.b], n, F);
+    add_face_moments<D>(A.stress[p.a], qa, A.stress[p.b], qb, n, F);
   }
   if (force->newton_pair) {
     rev_de = 0;
@@ -1158,7 +1171,8 @@ template <int D> MCA_HOT_LOOP void PairMCA::stress_from_pairs()
     comm_stage = REV_STRESS;
     comm->reverse_comm(this, 6);
   }
-  for (int i = 0; i < nlocal; i++) store_tensor(&fix_store->astore[i][S_SIGMA], stress[i], D == 2);
+  for (int i = 0; i < nlocal; i++)
+    store_tensor(&fix_store->astore[i][S_SIGMA], stress[i], invvol[i], D == 2);
   nstressed = ncompute;
 }
 
@@ -1218,8 +1232,10 @@ template <int D> void PairMCA::increment_pass()
   zero_sums(true, strain_wanted);
   prepare_increments<D>(true);
   const PairArrays A = pair_arrays();
-  increment_loop<D>(A, true);
-  force_loop<D, true>(A, false, strain_wanted);
+  for_pair_blocks([&](size_t k0, size_t k1) {
+    increment_loop<D>(A, true, k0, k1);
+    force_loop<D, true>(A, false, strain_wanted, k0, k1);
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -1242,13 +1258,13 @@ template <int D> void PairMCA::prepare_increments(bool staged)
    let the processor overlap more pairs (bench/README.md).
 ------------------------------------------------------------------------- */
 
-template <int D> MCA_HOT_LOOP void PairMCA::increment_loop(const PairArrays &A, bool staged)
+template <int D>
+MCA_HOT_LOOP void PairMCA::increment_loop(const PairArrays &A, bool staged, size_t k0, size_t k1)
 {
   const ActivePair<D> *ap = active<D>().data();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
   const double *tw = twists.data();
-  const size_t np = nactive;
-  for (size_t k = 0; k < np; k++) {
+  for (size_t k = k0; k < k1; k++) {
     const ActivePair<D> &p = ap[k];
     if (staged) {
       const double klink = p.h[H_KLINK];
@@ -1265,14 +1281,14 @@ template <int D> MCA_HOT_LOOP void PairMCA::increment_loop(const PairArrays &A, 
 ------------------------------------------------------------------------- */
 
 template <int D, bool TENSOR>
-MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool tally, bool strain)
+MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool tally, bool strain, size_t k0,
+                                      size_t k1)
 {
   const double zero[3] = {0.0, 0.0, 0.0};
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   const ActivePair<D> *ap = active<D>().data();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
-  const size_t np = nactive;
-  for (size_t k = 0; k < np; k++) {
+  for (size_t k = k0; k < k1; k++) {
     const ActivePair<D> &p = ap[k];
     double n[3], qa, qb, F[3];
     record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
@@ -1332,14 +1348,11 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
     const int i1 = MIN(i0 + block, nlocal);
     for (int i = i0; i < i1; i++) {
       double *ti = tens[i];
-      if (twod) {
-        // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
-        stress[i][2] = s[i][S_SIGMA + 2] + lam[type[i]] * dtheta[i];
-        stress[i][4] = stress[i][5] = 0.0;
-      }
-      for (int k = 0; k < 6; k++) ti[k] = stress[i][k];
+      tensor_from_moments(stress[i], invvol[i], twod, ti);
+      // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
+      if (twod) ti[2] = s[i][S_SIGMA + 2] + lam[type[i]] * dtheta[i];
       tseq[i] = von_mises(ti);
-      if (fix_bond && strain_wanted) depsv[i] = equivalent_strain(de[i]);
+      if (fix_bond && strain_wanted) depsv[i] = strain_increment(de[i], invvol[i], twod);
     }
     for (int i = i0; i < i1; i++) {
       double *si = s[i];
@@ -1376,8 +1389,10 @@ template <int D> void PairMCA::force_pass(bool update_state)
       if (ap[k].h[H_KLINK] < 1.0) tvs[k] = TrialVelocity<D>{};
   const PairArrays A = pair_arrays();
   const bool strain = update_state && strain_wanted;
-  if (update_state) increment_loop<D>(A, false);
-  force_loop<D, false>(A, eflag_either, strain);
+  for_pair_blocks([&](size_t k0, size_t k1) {
+    if (update_state) increment_loop<D>(A, false, k0, k1);
+    force_loop<D, false>(A, eflag_either, strain, k0, k1);
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -1512,7 +1527,7 @@ template <int D> void PairMCA::fracture_pass()
       comm->reverse_comm(this, 6);
     }
     for (int i = 0; i < nlocal; i++)
-      depsv[i] = (need_strain[i] != 0.0) ? equivalent_strain(de[i]) : 0.0;
+      depsv[i] = (need_strain[i] != 0.0) ? strain_increment(de[i], invvol[i], D == 2) : 0.0;
     comm_stage = FWD_DEPS;
     comm->forward_comm(this, 1);
   }
@@ -1560,12 +1575,12 @@ MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, boo
     double *si = &s[i][S_SIGMA];
     // d sigma_zz = (K - 2G/3)(de_xx + de_yy) (staged: done, and returned, in atom_stage)
     if (twod && update_state && !staged) si[2] += lam[type[i]] * dtheta[i];
-    if (staged) store_tensor(si, st[i], twod);
+    if (staged) store_tensor(si, st[i], invvol[i], twod);
     s[i][S_THETA] += dtheta[i];    // zero in setup
     if (!finite_state(s[i][S_THETA], x[i], f[i], torque[i])) non_finite(i);
     // (the staged step with fix mca/bond has it in depsv)
     if (strain_wanted && update_state)
-      s[i][S_EPSEQ] += (staged && fix_bond) ? depsv[i] : equivalent_strain(de[i]);
+      s[i][S_EPSEQ] += (staged && fix_bond) ? depsv[i] : strain_increment(de[i], invvol[i], twod);
     if (eflag_either) {
       // volumetric (mean-stress) energy of the automaton, Omega (K - 2G/3) theta^2 / 2
       const double th = s[i][S_THETA];

@@ -126,8 +126,9 @@ class PairMCA : public Pair {
 
   // per-atom scratch (owned + ghost), grown with atom->nmax
   int nmax;
-  double **de;           // strain-increment tensor (6) of this step
-  double **stress;       // average stress tensor (6) accumulated from the pairs
+  double **de;           // strain-increment tensor (6) of this step, as face moments
+  double **stress;       // average stress tensor (6) as face moments summed over the pairs
+                         // (add_face_moments; the tensor: tensor_from_moments)
   double **counts;       // linked pairs, contact pairs, linked area, all pairs area
   double *dtheta;        // volumetric strain increment (forward-communicated)
   double *theta;         // accumulated volumetric strain at the end of the step (energy steps
@@ -232,11 +233,22 @@ class PairMCA : public Pair {
   void set_type_parameters();
   template <int D> void step(bool update_state, bool staged);
   template <int D> void kinematic_pass(bool update_state);
-  template <int D> void motion_pass();
+  // A pass's loops over the pairs run block by block, each block of PAIR_BLOCK pairs through
+  // all of the pass's loops in turn (the loops' arguments k0, k1: the block): the block's
+  // records stay in the L2 cache from one loop to the next, and every loop keeps its short
+  // body. The loops of a pass touch no other pair's data and sum into the automata in the
+  // pairs' order, so the results do not depend on the block size (bitwise).
+  static constexpr size_t PAIR_BLOCK = 1024;
+  template <class Loops> void for_pair_blocks(Loops &&loops) const
+  {
+    for (size_t k0 = 0; k0 < nactive; k0 += PAIR_BLOCK) loops(k0, MIN(k0 + PAIR_BLOCK, nactive));
+  }
+  template <int D> void motion_pass(size_t k0, size_t k1);
   template <int D> void increment_pass();
   template <int D> void prepare_increments(bool staged);
-  template <int D> void increment_loop(const PairArrays &A, bool staged);
-  template <int D, bool TENSOR> void force_loop(const PairArrays &A, bool tally, bool strain);
+  template <int D> void increment_loop(const PairArrays &A, bool staged, size_t k0, size_t k1);
+  template <int D, bool TENSOR>
+  void force_loop(const PairArrays &A, bool tally, bool strain, size_t k0, size_t k1);
   void atom_stage();
   void mark_hot(int i);
   template <int D> void force_pass(bool update_state);
