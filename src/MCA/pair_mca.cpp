@@ -819,19 +819,12 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
 
 PairMCA::PairArrays PairMCA::pair_arrays() const
 {
-  return {Rows<3>(atom->v),
-          Rows<3>(atom->omega),
-          Rows<3>(atom->f),
-          Rows<3>(atom->torque),
-          Rows<6>(stress),
-          Rows<6>(de),
-          atom->radius,
-          invvol,
-          dtheta,
-          atom->type,
-          force->newton_pair ? INT_MAX : atom->nlocal,
-          update->dt,
-          cell.face};
+  return {Rows<3>(atom->v), Rows<3>(atom->omega),
+          Rows<3>(atom->f), Rows<3>(atom->torque),
+          Rows<6>(stress),  Rows<6>(de),
+          atom->radius,     dtheta,
+          atom->type,       force->newton_pair ? INT_MAX : atom->nlocal,
+          update->dt,       cell.face};
 }
 
 /* ----------------------------------------------------------------------

@@ -216,7 +216,7 @@ class PairMCA : public Pair {
   struct PairArrays {
     MCA_NS::Rows<3> v, omega, f, torque;
     MCA_NS::Rows<6> stress, de;
-    const double *radius, *invvol, *dtheta;
+    const double *radius, *dtheta;
     const int *type;
     int nforced;    // a pair's force acts on the automata below this index: all with newton
                     // on, the owned ones with newton off
