@@ -7,7 +7,8 @@
 #                                                 liblammps.so.0, a copy of build/'s)
 #   bench/alternate.sh 3d granular:build mca_full:build mca_full:/tmp/old
 # Environment: ALT_ROUNDS (4), ALT_STEPS (20 in 3D, 50 in 2D), ALT_NSEG (6), ALT_LMP
-# (build/lmp; its RUNPATH is overridden by LD_LIBRARY_PATH).
+# (build/lmp; its RUNPATH is overridden by LD_LIBRARY_PATH), ALT_NP (1: MPI ranks; more
+# run under mpirun, which passes LD_LIBRARY_PATH on).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 lmp=$(readlink -f "${ALT_LMP:-$here/../build/lmp}")
@@ -36,9 +37,15 @@ sed 's/^run             \${nsteps}$/label seg\nvariable iseg loop ${nseg}\nrun $
 grep -q "^label seg" "$work/in.seg" || { echo "alternate.sh: in.block$geom has no timed run line" >&2; exit 2; }
 cd "$here"
 declare -A vals
+np=${ALT_NP:-1}
+launch=()
+if [ "$np" != 1 ]; then
+  launch=(mpirun -np "$np" -x LD_LIBRARY_PATH)
+  [ "$(id -u)" = 0 ] && launch+=(--allow-run-as-root)
+fi
 for _ in $(seq "${ALT_ROUNDS:-4}"); do
   for c in "$@"; do
-    LD_LIBRARY_PATH=$(readlink -f "${c#*:}") "$lmp" -in "$work/in.seg" -var style "${c%%:*}" \
+    LD_LIBRARY_PATH=$(readlink -f "${c#*:}") "${launch[@]}" "$lmp" -in "$work/in.seg" -var style "${c%%:*}" \
       -var nsteps "$steps" -var nseg "${ALT_NSEG:-6}" -log "$work/log" -screen none
     vals[$c]="${vals[$c]:-} $(grep '^Loop time' "$work/log" | tail -n +2 | awk '{print $4}' | sort -g | head -n1)"
   done

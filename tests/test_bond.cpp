@@ -563,7 +563,9 @@ TEST(BondKinetics, automaton_bound_never_skips_a_failing_linked_pair)
 // return, only the correction F - F_trial of the pairs that the plastic correction or the bond
 // kinetics changed; the virial is tallied the same way. Both must add up to the final pair
 // forces: with no ghost automata (one rank, free edges) the pair virial equals sum_i x_i f_i
-// exactly (in exact arithmetic), checked at steps where automata yield and links debond.
+// exactly (in exact arithmetic), checked at steps where automata yield and links debond. The
+// average stress tensor (7) of such a step is made on demand from the final pair records
+// (it is output only): sum_i Omega_i sigma^i must be minus the same virial.
 TEST(StagedStep, virial_of_trial_plus_corrections_is_that_of_the_final_forces)
 {
   Sim sim(MPI_COMM_SELF);
@@ -571,7 +573,9 @@ TEST(StagedStep, virial_of_trial_plus_corrections_is_that_of_the_final_forces)
           repo_dir() + "/tests/data/plastic.mca WELD WELD\nfix p all mca/plasticity\n"
           "fix bond all mca/bond\nfix nve all nve/sphere\nfix 2d all enforce2d\n"
           "timestep 1.0e-8\ncompute vir all pressure NULL virial\n"
-          "thermo_style custom step pe c_vir[*] f_p[2] f_bond[6]\nthermo 100\nrun 0");
+          "compute s all mca/atom sxx syy\ncompute ss all reduce sum c_s[1] c_s[2]\n"
+          "thermo_style custom step pe c_vir[*] f_p[2] f_bond[6] c_ss[*]\nthermo 100\nrun 0");
+  const double omega = 0.5 * std::sqrt(3.0) * D * D * D;    // hexagonal cell, thickness d
   const double area0 = sim.eval("f_bond[6]");
   // uniaxial compression along y at 2000 1/s, lateral expansion at half the rate
   const double L[3][3] = {{1000.0, 0, 0}, {0, -2000.0, 0}, {0, 0, 0}};
@@ -593,6 +597,9 @@ TEST(StagedStep, virial_of_trial_plus_corrections_is_that_of_the_final_forces)
                            sim.eval("c_vir[4]") * vol};
     for (int k = 0; k < 3; k++)
       EXPECT_NEAR(got[k], w[k], 1.0e-12 * scale) << "component " << k << " stage " << stage;
+    const double t[2] = {sim.eval("c_ss[1]") * omega, sim.eval("c_ss[2]") * omega};
+    for (int k = 0; k < 2; k++)
+      EXPECT_NEAR(t[k], -got[k], 1.0e-12 * scale) << "tensor component " << k << " stage " << stage;
     checked++;
   }
   EXPECT_GE(checked, 3);                              // plastic flow in the checked steps

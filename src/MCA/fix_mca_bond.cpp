@@ -28,8 +28,8 @@ using namespace MCA_NS;
 /* ---------------------------------------------------------------------- */
 
 FixMCABond::FixMCABond(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), ntypes(0), nbroken(0), nformed(0), broken_total(0.0),
-    formed_total(0.0), broken_step(0.0), formed_step(0.0)
+    Fix(lmp, narg, arg), pair(nullptr), ntypes(0), nbroken(0), nformed(0), broken_mine(0.0),
+    formed_mine(0.0), broken_restart(0.0), formed_restart(0.0)
 {
   if (narg > 3) error->all(FLERR, "Fix mca/bond: unknown keyword {} (this fix takes none)", arg[3]);
   if (strcmp(arg[1], "all") != 0)
@@ -108,16 +108,22 @@ void FixMCABond::begin_step()
   nbroken = nformed = 0;
 }
 
-// after the pair's force pass of a step: this step's events, summed over ranks, and the totals
+// after the pair's force pass of a step: this rank's totals
 void FixMCABond::end_step()
 {
-  const double mine[2] = {static_cast<double>(nbroken), static_cast<double>(nformed)};
-  double all[2];
-  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_SUM, world);
-  broken_step = all[0];
-  formed_step = all[1];
-  broken_total += all[0];
-  formed_total += all[1];
+  broken_mine += nbroken;
+  formed_mine += nformed;
+}
+
+double FixMCABond::events_all(int n)
+{
+  const double mine[4] = {static_cast<double>(nbroken), static_cast<double>(nformed), broken_mine,
+                          formed_mine};
+  double all = 0.0;
+  MPI_Allreduce(&mine[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (n == 2) all += broken_restart;
+  if (n == 3) all += formed_restart;
+  return all;
 }
 
 /* ----------------------------------------------------------------------
@@ -127,10 +133,7 @@ void FixMCABond::end_step()
 
 double FixMCABond::compute_vector(int n)
 {
-  if (n == 0) return broken_step;
-  if (n == 1) return formed_step;
-  if (n == 2) return broken_total;
-  if (n == 3) return formed_total;
+  if (n < 4) return events_all(n);
   double **s = pair ? pair->current_store() : nullptr;
   double mine = 0.0, all = 0.0;
   if (s)
@@ -144,8 +147,8 @@ double FixMCABond::compute_vector(int n)
 
 void FixMCABond::write_restart(FILE *fp)
 {
+  double list[2] = {events_all(2), events_all(3)};    // collective: every rank
   if (comm->me == 0) {
-    double list[2] = {broken_total, formed_total};
     int size = 2 * sizeof(double);
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list, sizeof(double), 2, fp);
@@ -155,6 +158,7 @@ void FixMCABond::write_restart(FILE *fp)
 void FixMCABond::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
-  broken_total = list[0];
-  formed_total = list[1];
+  broken_restart = list[0];
+  formed_restart = list[1];
+  broken_mine = formed_mine = 0.0;
 }

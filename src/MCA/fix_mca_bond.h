@@ -66,7 +66,7 @@ class FixMCABond : public Fix {
   // skips such pairs' kinetics exactly
   inline bool may_break(int t, double seq, double mean) const;
   void begin_step();    // before the pair's force pass of a step
-  void end_step();      // after it: sums over ranks, totals
+  void end_step();      // after it: this rank's totals (summed over ranks when asked)
 
  private:
   class PairMCA *pair;
@@ -77,8 +77,11 @@ class FixMCABond : public Fix {
   };
   std::vector<std::vector<ShareBound>> share_bounds;    // per type: its breakable type pairs
   int nbroken, nformed;                                 // this rank, this step
-  double broken_total, formed_total;                    // all ranks, cumulative (restart)
-  double broken_step, formed_step;                      // all ranks, last step
+  double broken_mine, formed_mine;                      // this rank, cumulative
+  double broken_restart, formed_restart;                // all ranks, before the restart
+  // the events of the last step ([0], [1]) or in total ([2], [3]), summed over the ranks
+  // (collective; only output asks, so there is no reduction every step)
+  double events_all(int n);
 };
 
 /* ---------------------------------------------------------------------- */

@@ -17,10 +17,10 @@
      atom_stage(): radial return (8) by the fix per automaton, M, sigma_mean (and the
              bond values) to ghosts; mark_hot(): the automata whose pairs may change
      correction_pass(): plastic correction and bond kinetics of the pairs that may
-             change; the force correction of those they changed; the final tensor
-             (reverse comm)
+             change; the force correction of those they changed
    What only output reads is made on demand by current_store() from the last step's
-   pairs: the pair counts and areas, and in the fused step the tensor (7).
+   pairs: the pair counts and areas and the average stress tensor (7) (in 2D but its
+   sigma_zz, which is state).
 ------------------------------------------------------------------------- */
 
 #include "pair_mca.h"
@@ -601,17 +601,15 @@ void PairMCA::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   grow_scratch();
-  if (packing != Packing::AUTO) {
-    const int nall = atom->nlocal + atom->nghost;
-    for (int i = 0; i < nall; i++) invvol[i] = 1.0 / cell_volume(i);
-  }
+  // (owned automata only: every use of 1/Omega is once per owned automaton)
+  if (packing != Packing::AUTO)
+    for (int i = 0; i < atom->nlocal; i++) invvol[i] = 1.0 / cell_volume(i);
   // history changes only in real steps, never in setup (every run and run 0)
   const bool update_state = (update->setupflag == 0);
 
   if (!links_made) {
     detect_packing();
-    const int nall = atom->nlocal + atom->nghost;
-    for (int i = 0; i < nall; i++) invvol[i] = 1.0 / cell_volume(i);
+    for (int i = 0; i < atom->nlocal; i++) invvol[i] = 1.0 / cell_volume(i);
   }
   const bool first_links = !links_made;
   if (first_links) natoms_linked = atom->natoms;
@@ -763,6 +761,9 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
     comm_stage = REV_DTHETA;
     comm->reverse_comm(this, 1);
   }
+  // the owners' sums are complete: the 1/Omega of each face share, once per automaton
+  if (update_state)
+    for (int i = 0; i < atom->nlocal; i++) dtheta[i] *= invvol[i];
   // theta, updated in the store by finish_atoms, is needed before only for the energy
   fwd_theta = eflag_either;
   if (fwd_theta) {
@@ -808,8 +809,8 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
     const double w =
         face * r0 * pair_motion<D>(A, p, 1.0 / rm, pa * sm, pb * sm, tvs[k], D == 3 ? tw[k] : tw2);
     const double qa = pa * (p.r * pinv), qb = pb * (p.r * pinv);
-    dtheta[a] += w * qa * invvol[a];
-    dtheta[b] += w * qb * invvol[b];
+    dtheta[a] += w * qa;    // (1/Omega once per automaton, kinematic_pass)
+    dtheta[b] += w * qb;
   }
 }
 
@@ -1314,8 +1315,8 @@ inline void PairMCA::mark_hot(int i)
 /* ----------------------------------------------------------------------
    staged step 3 (spec section 3): per automaton, the trial tensor with the 2D
    plane-strain sigma_zz, the radial return (fix mca/plasticity) on a copy, then the
-   correction factors and mean stresses to the ghosts. The trial sums stay in stress:
-   the correction pass adds to them.
+   correction factors and mean stresses to the ghosts. (The final tensor, trial plus
+   corrections, is output only: current_store makes it on demand.)
 ------------------------------------------------------------------------- */
 
 MCA_HOT_LOOP void PairMCA::atom_stage()
@@ -1357,9 +1358,6 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
       mark_hot(i);
     }
   }
-  // the ghosts' trial sums are in their owners now; the ghosts collect the corrections
-  for (int i = nlocal; i < nall; i++)
-    for (int k = 0; k < 6; k++) stress[i][k] = 0.0;
   comm_stage = FWD_PLASTIC;
   comm->forward_comm(this, fix_bond ? (strain_wanted ? 11 : 10) : 2);
   for (int i = nlocal; i < nall; i++) mark_hot(i);
@@ -1462,7 +1460,7 @@ inline void PairMCA::correct_force(const PairArrays &A, const ActivePair<D> &p, 
   double F[3];
   traction_force<D>(A, p, n, vt, F);
   const double dF[3] = {F[0] - Ft[0], F[1] - Ft[1], F[2] - Ft[2]};
-  apply_pair_force<D>(A, p, n, dF, qa, qb);
+  apply_pair_force<D, false>(A, p, n, dF, qa, qb);
   if (evflag)
     ev_tally_xyz(p.a, p.b, atom->nlocal, force->newton_pair, 0.0, 0.0, dF[0], dF[1], dF[2],
                  -p.r * p.n[0], -p.r * p.n[1], (D == 3 ? -p.r * p.n[2] : 0.0));
@@ -1506,9 +1504,10 @@ template <int D> void PairMCA::fracture_pass()
       comm->forward_comm(this, 1);
     }
     zero_sums(false, true);
+    // (the scan reads the compact stream of the pairs' automata, as the correction pass does)
     for (size_t k = 0; k < nactive; k++) {
+      if (need_strain[pair_atoms[k].a] == 0.0 && need_strain[pair_atoms[k].b] == 0.0) continue;
       const ActivePair<D> &p = ap[k];
-      if (need_strain[p.a] == 0.0 && need_strain[p.b] == 0.0) continue;
       double n[3], qa, qb;
       pair_geometry<D>(A, p, n, qa, qb);
       add_strain<D>(A, p, n, tvs[k], qa, qb);
@@ -1543,24 +1542,23 @@ template <int D> void PairMCA::fracture_pass()
 }
 
 /* ----------------------------------------------------------------------
-   per automaton: tensor (7) with the 2D plane-strain sigma_zz, energy (the initial linked
-   area at the first step)
+   per automaton: the 2D plane-strain sigma_zz (fused step), theta, eps_eq, the non-finite
+   check, energy (the initial linked area at the first step)
 ------------------------------------------------------------------------- */
 
 MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
 {
   ncompute++;
-  // in the staged step de was completed (reverse-communicated) before the return; the
-  // fused step makes no tensor (current_store makes it on demand)
+  // in the staged step de was completed (reverse-communicated) before the return; neither
+  // step makes the final tensor (current_store makes it on demand: only output reads it)
   rev_de = strain_wanted && !staged;
-  rev_stress = staged;
-  if (force->newton_pair && (rev_de || rev_stress)) {
+  rev_stress = 0;
+  if (force->newton_pair && rev_de) {
     comm_stage = REV_STRESS;
-    comm->reverse_comm(this, 6 * (rev_de + rev_stress));
+    comm->reverse_comm(this, 6);
   }
   const Rows<NSTORE> s(fix_store->astore);
   const Rows<3> x(atom->x), f(atom->f), torque(atom->torque);
-  const Rows<6> st(stress);
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int twod = (domain->dimension == 2);
@@ -1568,7 +1566,6 @@ MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, boo
     double *si = &s[i][S_SIGMA];
     // d sigma_zz = (K - 2G/3)(de_xx + de_yy) (staged: done, and returned, in atom_stage)
     if (twod && update_state && !staged) si[2] += lam[type[i]] * dtheta[i];
-    if (staged) store_tensor(si, st[i], invvol[i], twod);
     s[i][S_THETA] += dtheta[i];    // zero in setup
     if (!finite_state(s[i][S_THETA], x[i], f[i], torque[i])) non_finite(i);
     // (the staged step with fix mca/bond has it in depsv)
@@ -1582,7 +1579,6 @@ MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, boo
       if (eflag_atom) eatom[i] += e;
     }
   }
-  if (staged) nstressed = ncompute;
   if (first_links) {
     count_pairs();
     for (int i = 0; i < nlocal; i++) s[i][S_AREA0] = s[i][S_AREA];

@@ -133,7 +133,7 @@ class PairMCA : public Pair {
   double *dtheta;        // volumetric strain increment (forward-communicated)
   double *theta;         // accumulated volumetric strain at the end of the step (energy steps
                          // only: the pair energy; forward-communicated)
-  double *invvol;        // 1 / Omega of each automaton
+  double *invvol;        // 1 / Omega of each owned automaton
   double *Mfac;          // plastic correction factor sigma_pl / sigma_eq (1 = elastic)
   double *smean;         // trial mean stress of each automaton (plastic correction)
   double **tens;         // returned trial tensor (fix mca/bond: the pair tensor, eq. 9)
@@ -294,7 +294,7 @@ class PairMCA : public Pair {
   void add_strain(const PairArrays &A, const ActivePair<D> &p, const double *n,
                   const TrialVelocity<D> &tv, double qa, double qb);
   template <int D> void plastic_correction(const ActivePair<D> &p);
-  template <int D, bool TENSOR = true>
+  template <int D, bool TENSOR>
   void apply_pair_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
                         const double *F, double qa, double qb);
   template <int D>
