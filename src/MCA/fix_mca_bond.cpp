@@ -29,7 +29,7 @@ using namespace MCA_NS;
 
 FixMCABond::FixMCABond(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), pair(nullptr), ntypes(0), nbroken(0), nformed(0), broken_mine(0.0),
-    formed_mine(0.0), broken_restart(0.0), formed_restart(0.0)
+    formed_mine(0.0)
 {
   if (narg > 3) error->all(FLERR, "Fix mca/bond: unknown keyword {} (this fix takes none)", arg[3]);
   if (strcmp(arg[1], "all") != 0)
@@ -121,8 +121,6 @@ double FixMCABond::events_all(int n)
                           formed_mine};
   double all = 0.0;
   MPI_Allreduce(&mine[n], &all, 1, MPI_DOUBLE, MPI_SUM, world);
-  if (n == 2) all += broken_restart;
-  if (n == 3) all += formed_restart;
   return all;
 }
 
@@ -158,7 +156,7 @@ void FixMCABond::write_restart(FILE *fp)
 void FixMCABond::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
-  broken_restart = list[0];
-  formed_restart = list[1];
-  broken_mine = formed_mine = 0.0;
+  // the totals before the restart count as rank 0's
+  broken_mine = (comm->me == 0) ? list[0] : 0.0;
+  formed_mine = (comm->me == 0) ? list[1] : 0.0;
 }

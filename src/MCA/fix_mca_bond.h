@@ -77,8 +77,7 @@ class FixMCABond : public Fix {
   };
   std::vector<std::vector<ShareBound>> share_bounds;    // per type: its breakable type pairs
   int nbroken, nformed;                                 // this rank, this step
-  double broken_mine, formed_mine;                      // this rank, cumulative
-  double broken_restart, formed_restart;                // all ranks, before the restart
+  double broken_mine, formed_mine;    // this rank, cumulative (rank 0: with the restart's)
   // the events of the last step ([0], [1]) or in total ([2], [3]), summed over the ranks
   // (collective; only output asks, so there is no reduction every step)
   double events_all(int n);
