@@ -674,17 +674,24 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   double **firsthist = fix_history->firstvalue;
 
   for (int i = 0; i < nall; i++) dtheta[i] = 0.0;
-  // the active pairs are written in place (no push_back: building the record on the stack
-  // and copying it stalled on store forwarding); the array only grows, so there is no
-  // allocation in steady state
+  // the pair streams are written in place (no push_back: building a record on the stack
+  // and copying it stalled on store forwarding); they only grow, so there is no allocation
+  // in steady state
   size_t maxpairs = 0;
   for (int ii = 0; ii < list->inum; ii++) maxpairs += list->numneigh[list->ilist[ii]];
-  std::vector<ActivePair<D>> &active = this->active<D>();
-  if (active.size() < maxpairs) active.resize(maxpairs + maxpairs / 8);
-  // the per-pair streams of the step, as long as the active pairs
-  if (trial_vt<D>().size() < active.size()) trial_vt<D>().resize(active.size());
-  if (D == 3 && twists.size() < active.size()) twists.resize(active.size());
-  ActivePair<D> *ap = active.data();
+  if (pair_h.size() < maxpairs) {
+    const size_t cap = maxpairs + maxpairs / 8;
+    pair_h.resize(cap);
+    pair_atoms.resize(cap);
+    geometry<D>().resize(cap);
+    pair_arms.resize(cap);
+    trial_vt<D>().resize(cap);
+    if (D == 3) twists.resize(cap);
+  }
+  double **hs = pair_h.data();
+  PairAtoms *pat = pair_atoms.data();
+  PairGeometry<D> *geo = geometry<D>().data();
+  PairArms *arms = pair_arms.data();
   size_t na = 0;        // (a local count: the member would be stored and reloaded per pair)
   size_t nmoved = 0;    // the pairs before it have their motion made (for_pair_blocks)
 
@@ -740,13 +747,15 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
       }
       const double r = std::sqrt(rsq);
       const double rinv = 1.0 / r;
-      ActivePair<D> &p = ap[na++];
-      p.h = h;
-      p.a = flip ? j : i;
-      p.b = flip ? i : j;
-      p.r = r;
+      const int a = flip ? j : i, b = flip ? i : j;
+      hs[na] = h;
+      pat[na] = {a, b};
+      PairGeometry<D> &g = geo[na];
+      g.r = r;
       // n = (x_b - x_a) / r once here: the later loops need no division for it
-      for (int d = 0; d < D; d++) p.n[d] = (flip ? -dij[d] : dij[d]) * rinv;
+      for (int d = 0; d < D; d++) g.n[d] = (flip ? -dij[d] : dij[d]) * rinv;
+      arms[na] = {radius[a] * (1.0 + h[H_EPSA]), radius[b] * (1.0 + h[H_EPSB])};
+      na++;
     }
     // the motion of each block of new pairs while their records are in cache
     if (update_state && na - nmoved >= PAIR_BLOCK) {
@@ -786,31 +795,51 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
 
 template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
 {
-  const PairArrays A = pair_arrays();
-  const double *radius = A.radius;
-  const double dt = A.dt;
-  const double face = A.face;
-  const ActivePair<D> *ap = active<D>().data();
+  const double *radius = atom->radius;
+  const double *vx = atom->v[0], *wx = atom->omega[0];    // (rows of 3)
+  const double dt = update->dt;
+  const double face = cell.face;
+  const PairAtoms *pat = pair_atoms.data();
+  const PairGeometry<D> *geo = geometry<D>().data();
+  const PairArms *arms = pair_arms.data();
   TrialVelocity<D> *tvs = trial_vt<D>().data();
   double *tw = twists.data();
-  double tw2 = 0.0;    // (2D: no twist)
-  for (size_t k = k0; k < k1; k++) {
-    const ActivePair<D> &p = ap[k];
-    const int a = p.a, b = p.b;
-    const double *h = p.h;
-    const double r0 = radius[a] + radius[b];
-    const double pa = radius[a] * (1.0 + h[H_EPSA]), pb = radius[b] * (1.0 + h[H_EPSB]);
-    const double pinv = 1.0 / (pa + pb);
-    const double dv[3] = {A.v[b][0] - A.v[a][0], A.v[b][1] - A.v[a][1],
-                          D == 3 ? A.v[b][2] - A.v[a][2] : 0.0};
-    const double rm = mid_step_length<D>(p.n, p.r, dv, dt);
-    const double sm = rm * pinv;
-    // S0 / r0 = face r0
-    const double w =
-        face * r0 * pair_motion<D>(A, p, 1.0 / rm, pa * sm, pb * sm, tvs[k], D == 3 ? tw[k] : tw2);
-    const double qa = pa * (p.r * pinv), qb = pb * (p.r * pinv);
-    dtheta[a] += w * qa;    // (1/Omega once per automaton, kinematic_pass)
-    dtheta[b] += w * qb;
+  // in chunks: the motion of the chunk's pairs in a loop that sums nothing into the automata
+  // (no two pairs share an output: vectorised, gathers of the automata's rows), then their
+  // face shares into d theta in the pairs' order (the same sums as one loop: bitwise)
+  constexpr size_t chunk = 256;
+  double wqa[chunk], wqb[chunk];
+  for (size_t c0 = k0; c0 < k1; c0 += chunk) {
+    const size_t c1 = MIN(c0 + chunk, k1);
+#pragma GCC ivdep
+    for (size_t k = c0; k < c1; k++) {
+      const int a = pat[k].a, b = pat[k].b;
+      const double r = geo[k].r;
+      const double n[3] = {geo[k].n[0], geo[k].n[1], D == 3 ? geo[k].n[D - 1] : 0.0};
+      const double r0 = radius[a] + radius[b];
+      const double pa = arms[k].pa, pb = arms[k].pb;
+      const double pinv = 1.0 / (pa + pb);
+      const int ia = 3 * a, ib = 3 * b;
+      const double va[3] = {vx[ia], vx[ia + 1], vx[ia + 2]};
+      const double vb[3] = {vx[ib], vx[ib + 1], vx[ib + 2]};
+      const double wa[3] = {wx[ia], wx[ia + 1], wx[ia + 2]};
+      const double wb[3] = {wx[ib], wx[ib + 1], wx[ib + 2]};
+      const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
+      const double rm = mid_step_length<D>(n, r, dv, dt);
+      const double sm = rm * pinv;
+      // S0 / r0 = face r0
+      double twist;
+      const double w =
+          face * r0 * pair_motion<D>(n, r, 1.0 / rm, va, vb, wa, wb, pa * sm, pb * sm, dt, tvs[k],
+                                      twist);
+      if (D == 3) tw[k] = twist;
+      wqa[k - c0] = w * (pa * (r * pinv));
+      wqb[k - c0] = w * (pb * (r * pinv));
+    }
+    for (size_t k = c0; k < c1; k++) {
+      dtheta[pat[k].a] += wqa[k - c0];    // (1/Omega once per automaton, kinematic_pass)
+      dtheta[pat[k].b] += wqb[k - c0];
+    }
   }
 }
 
@@ -831,25 +860,26 @@ PairMCA::PairArrays PairMCA::pair_arrays() const
 /* ----------------------------------------------------------------------
    the relative motion of one pair over the step for eqs. (5)-(6): the contact-point
    tangential velocity and (3D) the twist, the angle w.n dt of the pair's mean spin about n,
-   into tv and twist; returns the elongation increment (also in tv). rminv: 1 / the mid-step
-   length, qa, qb: the contact arms at mid-step (pair_kinematics_mid)
+   into tv and twist; returns the elongation increment (also in tv). n, r: the pair's
+   geometry; rminv: 1 / the mid-step length; va, vb, wa, wb: the automata's velocities and
+   spins (3 components); qa, qb: the contact arms at mid-step (pair_kinematics_mid)
 ------------------------------------------------------------------------- */
 
 template <int D>
-MCA_ALWAYS_INLINE double PairMCA::pair_motion(const PairArrays &A, const ActivePair<D> &p,
-                                              double rminv, double qa, double qb,
-                                              TrialVelocity<D> &tv, double &twist)
+MCA_ALWAYS_INLINE double PairMCA::pair_motion(const double *n, double r, double rminv,
+                                              const double *va, const double *vb,
+                                              const double *wa, const double *wb, double qa,
+                                              double qb, double dt, TrialVelocity<D> &tv,
+                                              double &twist)
 {
-  const Rows<3> &v = A.v, &omega = A.omega;
-  const int a = p.a, b = p.b;
   PairKinematics kin;
-  pair_kinematics_mid<D>(p.n, p.r, rminv, v[a], v[b], omega[a], omega[b], qa, qb, A.dt, kin);
+  pair_kinematics_mid<D>(n, r, rminv, va, vb, wa, wb, qa, qb, dt, kin);
   for (int d = 0; d < D; d++) tv.v[d] = kin.vt[d];
   tv.dr = kin.dr;
+  twist = 0.0;
   if (D == 3) {
-    const double ws[3] = {omega[a][0] + omega[b][0], omega[a][1] + omega[b][1],
-                          omega[a][2] + omega[b][2]};
-    twist = 0.5 * A.dt * dot<3>(ws, p.n);
+    const double ws[3] = {wa[0] + wb[0], wa[1] + wb[1], wa[2] + wb[2]};
+    twist = 0.5 * dt * dot<3>(ws, n);
   }
   return kin.dr;
 }
@@ -1114,7 +1144,7 @@ template <int D> void PairMCA::count_pairs_of()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < nall; i++) counts[i][0] = counts[i][1] = counts[i][2] = counts[i][3] = 0.0;
-  const ActivePair<D> *ap = active<D>().data();
+  const PairStreams<D> ap = pairs<D>();
   for (size_t k = 0; k < nactive; k++) count_pair<D>(ap[k], ap[k].h[H_KLINK]);
   if (force->newton_pair) {
     comm_stage = REV_COUNTS;
@@ -1151,10 +1181,10 @@ template <int D> MCA_HOT_LOOP void PairMCA::stress_from_pairs()
   zero_sums(true, false);
   const double zero[3] = {0.0, 0.0, 0.0};
   const PairArrays A = pair_arrays();
-  const ActivePair<D> *ap = active<D>().data();
+  const PairStreams<D> ap = pairs<D>();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
   for (size_t k = 0; k < nactive; k++) {
-    const ActivePair<D> &p = ap[k];
+    const ActivePair<D> p = ap[k];
     double n[3], qa, qb, F[3];
     record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
     add_face_moments<D>(A.stress[p.a], qa, A.stress[p.b], qb, n, F);
@@ -1238,11 +1268,7 @@ template <int D> void PairMCA::increment_pass()
 
 template <int D> void PairMCA::prepare_increments(bool staged)
 {
-  const size_t cap = active<D>().size();
-  if (staged && pair_atoms.size() < nactive) {
-    pair_atoms.resize(cap);
-    partial.resize(cap);
-  }
+  if (staged && partial.size() < nactive) partial.resize(pair_h.size());
   npartial = 0;
 }
 
@@ -1255,14 +1281,13 @@ template <int D> void PairMCA::prepare_increments(bool staged)
 template <int D>
 MCA_HOT_LOOP void PairMCA::increment_loop(const PairArrays &A, bool staged, size_t k0, size_t k1)
 {
-  const ActivePair<D> *ap = active<D>().data();
+  const PairStreams<D> ap = pairs<D>();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
   const double *tw = twists.data();
   for (size_t k = k0; k < k1; k++) {
-    const ActivePair<D> &p = ap[k];
+    const ActivePair<D> p = ap[k];
     if (staged) {
       const double klink = p.h[H_KLINK];
-      pair_atoms[k] = {p.a, p.b};
       if (klink > 0.0 && klink < 1.0 && fix_bond) partial[npartial++] = static_cast<int>(k);
     }
     update_record<D>(A, p, tvs[k], D == 3 ? tw[k] : 0.0);
@@ -1280,10 +1305,10 @@ MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool tally, bool stra
 {
   const double zero[3] = {0.0, 0.0, 0.0};
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  const ActivePair<D> *ap = active<D>().data();
+  const PairStreams<D> ap = pairs<D>();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
   for (size_t k = k0; k < k1; k++) {
-    const ActivePair<D> &p = ap[k];
+    const ActivePair<D> p = ap[k];
     double n[3], qa, qb, F[3];
     record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
     if (strain) add_strain<D>(A, p, n, tvs[k], qa, qb);
@@ -1373,7 +1398,7 @@ template <int D> void PairMCA::force_pass(bool update_state)
   zero_sums(false, update_state && strain_wanted);
   prepare_increments<D>(false);
   // setup: forces from the stored state, no increments (the contact points at rest)
-  const ActivePair<D> *ap = active<D>().data();
+  const PairStreams<D> ap = pairs<D>();
   TrialVelocity<D> *tvs = trial_vt<D>().data();
   if (!update_state)
     for (size_t k = 0; k < nactive; k++)
@@ -1399,7 +1424,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::correction_pass()
   // nothing to correct and no energy to tally: the trial state is final
   if (nhot == 0 && npartial == 0 && !eflag_either) return;
   const PairArrays A = pair_arrays();
-  const ActivePair<D> *ap = active<D>().data();
+  const PairStreams<D> ap = pairs<D>();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
   const size_t np = nactive;
   size_t next_partial = 0;
@@ -1412,7 +1437,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::correction_pass()
       if (eflag_either) tally_pair_energy<D>(ap[k]);
       continue;
     }
-    const ActivePair<D> &p = ap[k];
+    const ActivePair<D> p = ap[k];
     const double k0 = p.h[H_KLINK];
     const double *vt = tvs[k].v;
     // a pair about to change: its trial force remade exactly as the increment pass made it
@@ -1479,7 +1504,7 @@ template <int D> void PairMCA::fracture_pass()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
-  const ActivePair<D> *ap = active<D>().data();
+  const PairStreams<D> ap = pairs<D>();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
   const PairArrays A = pair_arrays();
   // while eps_eq is accumulated, every automaton's increment is made already (atom_stage,
@@ -1491,7 +1516,7 @@ template <int D> void PairMCA::fracture_pass()
     if (need_strain.size() < static_cast<size_t>(nall)) need_strain.resize(atom->nmax);
     std::fill_n(need_strain.data(), nall, 0.0);
     for (size_t m = 0; m < nfracturing; m++) {
-      const ActivePair<D> &p = ap[fracturing[m].k];
+      const ActivePair<D> p = ap[fracturing[m].k];
       need_strain[p.a] = need_strain[p.b] = 1.0;
     }
     // with newton on, a pair of an owned and a ghost automaton is on one rank only: the
@@ -1507,7 +1532,7 @@ template <int D> void PairMCA::fracture_pass()
     // (the scan reads the compact stream of the pairs' automata, as the correction pass does)
     for (size_t k = 0; k < nactive; k++) {
       if (need_strain[pair_atoms[k].a] == 0.0 && need_strain[pair_atoms[k].b] == 0.0) continue;
-      const ActivePair<D> &p = ap[k];
+      const ActivePair<D> p = ap[k];
       double n[3], qa, qb;
       pair_geometry<D>(A, p, n, qa, qb);
       add_strain<D>(A, p, n, tvs[k], qa, qb);
@@ -1527,7 +1552,7 @@ template <int D> void PairMCA::fracture_pass()
   const int *type = atom->type;
   for (size_t m = 0; m < nfracturing; m++) {
     const Fracturing &fr = fracturing[m];
-    const ActivePair<D> &p = ap[fr.k];
+    const ActivePair<D> p = ap[fr.k];
     const double k0 = p.h[H_KLINK];
     const double k1 = fix_bond->debond(k0, type[p.a], type[p.b], depsv[p.a], depsv[p.b],
                                        newton_pair || p.a < nlocal);
@@ -1870,8 +1895,10 @@ double PairMCA::memory_usage()
   // of the partly linked ones
   const double atoms =
       static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 8) * sizeof(double) + sizeof(char));
-  const double pairs = static_cast<double>(active2.capacity()) * sizeof(ActivePair<2>) +
-      static_cast<double>(active3.capacity()) * sizeof(ActivePair<3>) +
+  const double pairs = static_cast<double>(pair_h.capacity()) * sizeof(double *) +
+      static_cast<double>(geometry2.capacity()) * sizeof(PairGeometry<2>) +
+      static_cast<double>(geometry3.capacity()) * sizeof(PairGeometry<3>) +
+      static_cast<double>(pair_arms.capacity()) * sizeof(PairArms) +
       static_cast<double>(twists.capacity()) * sizeof(double) +
       static_cast<double>(trial_vt2.capacity()) * sizeof(TrialVelocity<2>) +
       static_cast<double>(trial_vt3.capacity()) * sizeof(TrialVelocity<3>) +

@@ -151,20 +151,36 @@ class PairMCA : public Pair {
   int rev_stress;           // 1 if REV_STRESS carries the stress tensor
   int rev_de;               // 1 if the final reverse communication carries de
 
-  // pairs with a record, found by pass 0 and used by pass 1 (canonical orientation)
-  // (D components of n: a 2D record is 40 bytes, a 3D one 48; the loops stream them several
-  // times a step, and 8 bytes more per record cost 2-6% of the step, bench/README.md)
+  // This step's pairs with a record (canonical orientation), found by pass 0 and kept as
+  // streams indexed by the pair k: record pointer, automata, geometry, and (for the motion
+  // loop only) the contact arms. Streams of plain doubles and ints let the compiler vectorise
+  // the motion loop (GCC cannot vectorise strided loads from a record that mixes pointers,
+  // ints and doubles, bench/README.md session 15); the other loops read a pair as an
+  // ActivePair value (pair<D>(k)), whose unused fields are not loaded.
   template <int D> struct ActivePair {
     double *h;      // history record
     int a, b;       // a = lower tag
     double r;       // distance |x_b - x_a|
     double n[D];    // unit vector a -> b, (x_b - x_a) / r (x_b - x_a is r n)
   };
+  struct PairAtoms {
+    int a, b;
+  };
+  template <int D> struct PairGeometry {
+    double r;       // distance |x_b - x_a|
+    double n[D];    // unit vector a -> b
+  };
+  // the unscaled contact arms d/2 (1 + eps) of a and b as the step begins (contact_arms)
+  struct PairArms {
+    double pa, pb;
+  };
+  std::vector<double *> pair_h;
+  std::vector<PairAtoms> pair_atoms;
+  std::vector<PairGeometry<2>> geometry2;
+  std::vector<PairGeometry<3>> geometry3;
+  std::vector<PairArms> pair_arms;
   // 3D: each pair's twist, the angle of its mean spin about n over the step (motion_pass)
   std::vector<double> twists;
-  // the first nactive entries of the list of the dimension are this step's pairs
-  std::vector<ActivePair<2>> active2;
-  std::vector<ActivePair<3>> active3;
   // of a member kept once per dimension (2D, 3D), the one of dimension D
   template <int D, class T2, class T3> static auto &of_dim(T2 &two, T3 &three)
   {
@@ -173,7 +189,28 @@ class PairMCA : public Pair {
     else
       return three;
   }
-  template <int D> std::vector<ActivePair<D>> &active() { return of_dim<D>(active2, active3); }
+  template <int D> std::vector<PairGeometry<D>> &geometry()
+  {
+    return of_dim<D>(geometry2, geometry3);
+  }
+  // a view of the streams, taken once per loop: ap[k] is pair k as the per-pair functions
+  // take it
+  template <int D> struct PairStreams {
+    double *const *h;
+    const PairAtoms *atoms;
+    const PairGeometry<D> *geometry;
+    ActivePair<D> operator[](size_t k) const
+    {
+      ActivePair<D> p{h[k], atoms[k].a, atoms[k].b, geometry[k].r, {}};
+      for (int d = 0; d < D; d++) p.n[d] = geometry[k].n[d];
+      return p;
+    }
+  };
+  template <int D> PairStreams<D> pairs() const
+  {
+    return {pair_h.data(), pair_atoms.data(), of_dim<D>(geometry2, geometry3).data()};
+  }
+  // the first nactive entries of the streams are this step's pairs
   size_t nactive = 0;
   // each pair's contact-point tangential velocity and elongation increment of the step
   // (motion_pass, real steps), for the increments (5)-(6), the force loop's strain-increment
@@ -189,13 +226,8 @@ class PairMCA : public Pair {
   {
     return of_dim<D>(trial_vt2, trial_vt3);
   }
-  // staged step, written by the increment pass for the correction pass: each pair's automata
-  // (a compact stream for its scan) and (fix mca/bond) the partly linked pairs
+  // staged step with fix mca/bond, written by the increment pass: the partly linked pairs
   // (0 < k_link < 1), ascending
-  struct PairAtoms {
-    int a, b;
-  };
-  std::vector<PairAtoms> pair_atoms;
   std::vector<int> partial;
   size_t npartial = 0;
   // staged step with fix mca/bond: the pairs that fracture this step (eq. (9) true), whose
@@ -281,8 +313,9 @@ class PairMCA : public Pair {
   bool uniform_radius = false;
   // one pair (shared by the fused and staged passes)
   template <int D>
-  double pair_motion(const PairArrays &A, const ActivePair<D> &p, double rminv, double qa,
-                     double qb, TrialVelocity<D> &tv, double &twist);
+  static double pair_motion(const double *n, double r, double rminv, const double *va,
+                            const double *vb, const double *wa, const double *wb, double qa,
+                            double qb, double dt, TrialVelocity<D> &tv, double &twist);
   template <int D>
   void update_record(const PairArrays &A, const ActivePair<D> &p, const TrialVelocity<D> &tv,
                      double twist);
