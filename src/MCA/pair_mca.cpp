@@ -829,9 +829,8 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
       const double sm = rm * pinv;
       // S0 / r0 = face r0
       double twist;
-      const double w =
-          face * r0 * pair_motion<D>(n, r, 1.0 / rm, va, vb, wa, wb, pa * sm, pb * sm, dt, tvs[k],
-                                      twist);
+      const double w = face * r0 *
+          pair_motion<D>(n, r, 1.0 / rm, va, vb, wa, wb, pa * sm, pb * sm, dt, tvs[k], twist);
       if (D == 3) tw[k] = twist;
       wqa[k - c0] = w * (pa * (r * pinv));
       wqb[k - c0] = w * (pb * (r * pinv));
@@ -867,10 +866,9 @@ PairMCA::PairArrays PairMCA::pair_arrays() const
 
 template <int D>
 MCA_ALWAYS_INLINE double PairMCA::pair_motion(const double *n, double r, double rminv,
-                                              const double *va, const double *vb,
-                                              const double *wa, const double *wb, double qa,
-                                              double qb, double dt, TrialVelocity<D> &tv,
-                                              double &twist)
+                                              const double *va, const double *vb, const double *wa,
+                                              const double *wb, double qa, double qb, double dt,
+                                              TrialVelocity<D> &tv, double &twist)
 {
   PairKinematics kin;
   pair_kinematics_mid<D>(n, r, rminv, va, vb, wa, wb, qa, qb, dt, kin);
