@@ -193,6 +193,10 @@ def main():
     ap.add_argument("--report", action="store_true",
                     help="no runs: rebuild the table and plots from the regimes in --outdir")
     args = ap.parse_args()
+    try:    # every regime's analysis needs numpy: say so now, not after the runs
+        import numpy  # noqa: F401
+    except ImportError:
+        return f"sweep.py: numpy is missing for {sys.executable} (apt-get install python3-numpy)"
     args.outdir = os.path.abspath(args.outdir)
     os.makedirs(args.outdir, exist_ok=True)
     ratios = [float(r) for r in args.ratios.split(",")]
