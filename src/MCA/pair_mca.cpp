@@ -684,13 +684,15 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
     pair_h.resize(cap);
     pair_atoms.resize(cap);
     geometry<D>().resize(cap);
-    pair_arms.resize(cap);
     trial_vt<D>().resize(cap);
     if (D == 3) twists.resize(cap);
   }
   double **hs = pair_h.data();
   PairAtoms *pat = pair_atoms.data();
   PairGeometry<D> *geo = geometry<D>().data();
+  // the arms, used by the motion loop only, are kept for the block it is given (not written
+  // back to memory with the other streams)
+  if (pair_arms.size() < 2 * PAIR_BLOCK) pair_arms.resize(2 * PAIR_BLOCK);
   PairArms *arms = pair_arms.data();
   size_t na = 0;        // (a local count: the member would be stored and reloaded per pair)
   size_t nmoved = 0;    // the pairs before it have their motion made (for_pair_blocks)
@@ -709,6 +711,10 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
     int *touch = firsttouch[i];
     double *allhist = firsthist[i];
     const int jnum = list->numneigh[i];
+    if (pair_arms.size() < na - nmoved + jnum) {
+      pair_arms.resize(2 * (na - nmoved + jnum));
+      arms = pair_arms.data();
+    }
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
       const int jtype = type[j];
@@ -754,12 +760,12 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
       g.r = r;
       // n = (x_b - x_a) / r once here: the later loops need no division for it
       for (int d = 0; d < D; d++) g.n[d] = (flip ? -dij[d] : dij[d]) * rinv;
-      arms[na] = {radius[a] * (1.0 + h[H_EPSA]), radius[b] * (1.0 + h[H_EPSB])};
+      arms[na - nmoved] = {radius[a] * (1.0 + h[H_EPSA]), radius[b] * (1.0 + h[H_EPSB])};
       na++;
     }
     // the motion of each block of new pairs while their records are in cache
-    if (update_state && na - nmoved >= PAIR_BLOCK) {
-      motion_pass<D>(nmoved, na);
+    if (na - nmoved >= PAIR_BLOCK) {
+      if (update_state) motion_pass<D>(nmoved, na);
       nmoved = na;
     }
   }
@@ -817,7 +823,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
       const double r = geo[k].r;
       const double n[3] = {geo[k].n[0], geo[k].n[1], D == 3 ? geo[k].n[D - 1] : 0.0};
       const double r0 = radius[a] + radius[b];
-      const double pa = arms[k].pa, pb = arms[k].pb;
+      const double pa = arms[k - k0].pa, pb = arms[k - k0].pb;
       const double pinv = 1.0 / (pa + pb);
       const int ia = 3 * a, ib = 3 * b;
       const double va[3] = {vx[ia], vx[ia + 1], vx[ia + 2]};

@@ -170,7 +170,8 @@ class PairMCA : public Pair {
     double r;       // distance |x_b - x_a|
     double n[D];    // unit vector a -> b
   };
-  // the unscaled contact arms d/2 (1 + eps) of a and b as the step begins (contact_arms)
+  // the unscaled contact arms d/2 (1 + eps) of a and b as the step begins (contact_arms), of
+  // the block of pairs the kinematic pass gives the motion loop (index k - the block's first)
   struct PairArms {
     double pa, pb;
   };
