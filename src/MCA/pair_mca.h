@@ -152,11 +152,12 @@ class PairMCA : public Pair {
   int rev_de;               // 1 if the final reverse communication carries de
 
   // This step's pairs with a record (canonical orientation), found by pass 0 and kept as
-  // streams indexed by the pair k: record pointer, automata, geometry, and (for the motion
-  // loop only) the contact arms. Streams of plain doubles and ints let the compiler vectorise
-  // the motion loop (GCC cannot vectorise strided loads from a record that mixes pointers,
-  // ints and doubles, bench/README.md session 15); the other loops read a pair as an
-  // ActivePair value (pair<D>(k)), whose unused fields are not loaded.
+  // streams indexed by the pair k: record pointer, automata, geometry (and, for the motion
+  // loop only, the contact arms of the block it is given). Streams of plain doubles and ints
+  // let the compiler vectorise the motion loop (GCC cannot vectorise strided loads from a
+  // record that mixes pointers, ints and doubles, bench/README.md session 15); the other
+  // loops read a pair as an ActivePair value (PairStreams: ap[k]), whose unused fields are
+  // not loaded.
   template <int D> struct ActivePair {
     double *h;      // history record
     int a, b;       // a = lower tag
