@@ -691,8 +691,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   PairAtoms *pat = pair_atoms.data();
   PairGeometry<D> *geo = geometry<D>().data();
   // the arms, used by the motion loop only, are kept for the block it is given (not written
-  // back to memory with the other streams)
-  if (pair_arms.size() < 2 * PAIR_BLOCK) pair_arms.resize(2 * PAIR_BLOCK);
+  // back to memory with the other streams): room for the block and the next automaton's pairs
   PairArms *arms = pair_arms.data();
   size_t na = 0;        // (a local count: the member would be stored and reloaded per pair)
   size_t nmoved = 0;    // the pairs before it have their motion made (for_pair_blocks)
