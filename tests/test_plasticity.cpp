@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 using namespace mca_test;
 using LAMMPS_NS::MCA_NS::ResponseCurve;
@@ -21,12 +22,59 @@ std::string plastic_file()
   return repo_dir() + "/tests/data/plastic.mca";
 }
 
-// the curves of tests/data/plastic.mca
+// the curves of tests/data/plastic.mca (the package's ResponseCurve, for the automaton's own
+// curve check)
 ResponseCurve curve_of(const std::string &m)
 {
   if (m == "BILIN") return ResponseCurve::bilinear(1.6e8, 7.2e9);
   if (m == "SOFT") return ResponseCurve::bilinear(2.0e8, 1.0e9);
   return ResponseCurve::table({0, 1.5e8, 0.002, 1.75e8, 0.005, 1.9e8, 0.015, 2.0e8}, false);
+}
+
+// The same curves for the J2 material point, written here independently of the package: the
+// points (eps_pl, sigma) of tests/data/plastic.mca, linear between them, the bilinear curves'
+// hardening continuing past their single point, the table flat past its last
+struct Curve {
+  std::vector<double> e, s;
+  double tail = 0.0;    // slope past the last point
+  double stress(double ep) const
+  {
+    size_t k = 0;
+    while (k + 1 < e.size() && ep > e[k + 1]) k++;
+    if (k + 1 == e.size()) return s[k] + tail * (ep - e[k]);
+    return s[k] + (s[k + 1] - s[k]) * (ep - e[k]) / (e[k + 1] - e[k]);
+  }
+  // the radial return's plastic increment: sigma_eq - 3G d = sigma_pl(e0 + d), by bisection
+  double increment(double seq, double e0, double threeG) const
+  {
+    double lo = 0.0, hi = seq / threeG;
+    for (int it = 0; it < 200; it++) {
+      const double mid = 0.5 * (lo + hi);
+      if (seq - threeG * mid > stress(e0 + mid))
+        lo = mid;
+      else
+        hi = mid;
+    }
+    return 0.5 * (lo + hi);
+  }
+  // plastic work from e0 to e1: the area under the curve, a trapezoid on each linear piece
+  double work(double e0, double e1) const
+  {
+    double w = 0.0, a = e0;
+    for (double b : e)
+      if (b > a && b < e1) {
+        w += 0.5 * (stress(a) + stress(b)) * (b - a);
+        a = b;
+      }
+    return w + 0.5 * (stress(a) + stress(e1)) * (e1 - a);
+  }
+};
+
+Curve j2_curve_of(const std::string &m)
+{
+  if (m == "BILIN") return {{0.0}, {1.6e8}, 7.2e9};
+  if (m == "SOFT") return {{0.0}, {2.0e8}, 1.0e9};
+  return {{0, 0.002, 0.005, 0.015}, {1.5e8, 1.75e8, 1.9e8, 2.0e8}, 0.0};
 }
 
 // ------------------------------------------------------------------------------------------
@@ -36,9 +84,9 @@ ResponseCurve curve_of(const std::string &m)
 struct MaterialPoint {
   double s[3] = {0, 0, 0};
   double epl = 0, wpl = 0;
-  ResponseCurve c;
+  Curve c;
   int dim;
-  explicit MaterialPoint(ResponseCurve c, int dim) : c(std::move(c)), dim(dim) {}
+  explicit MaterialPoint(Curve c, int dim) : c(std::move(c)), dim(dim) {}
 
   void trial(const double *de, double *out, double &depl, double &dw) const
   {
@@ -50,7 +98,7 @@ struct MaterialPoint {
     const double seq = std::sqrt(1.5 * dd);
     depl = dw = 0;
     if (seq > c.stress(epl)) {
-      depl = c.plastic_increment(seq, epl, 3 * G_IN);
+      depl = c.increment(seq, epl, 3 * G_IN);
       const double f = c.stress(epl + depl) / seq;
       for (int k = 0; k < 3; k++) out[k] = (out[k] - m) * f + m;
       dw = c.work(epl, epl + depl);
@@ -136,7 +184,7 @@ void check_curve(const std::string &lattice, const std::string &mat, double sign
   const int nsamp = 24;
   const auto path = run_path(lattice, mat, {sign * 0.006, sign * 0.0045}, 20.0, nsamp);
   // the J2 material point along the measured axial strain path
-  MaterialPoint mp(curve_of(mat), dim);
+  MaterialPoint mp(j2_curve_of(mat), dim);
   double eprev = 0.0;
   std::vector<double> ref, refw, refe;
   for (const Sample &s : path) {
@@ -342,7 +390,7 @@ TEST(Plasticity, two_material_bar)
 
 // Energy balance (doc/Howto_mca.rst): an isolated, undamped block set stretching by its initial
 // velocity yields; kinetic + stored elastic + plastic work (econserve, the fix's ecouple)
-// stays constant. Measured: 1.9% of the plastic work, independent of dt (the automaton's
+// stays constant. Measured: 1.5% of the plastic work, independent of dt (the automaton's
 // sigma_pl d eps_pl is not exactly what the pair correction removes near surfaces; see
 // doc/fix_mca_plasticity.rst); the elastic block alone keeps it to 0.2% of its KE.
 TEST(Plasticity, energy_balance)
