@@ -28,11 +28,18 @@ LAMMPS_NS::MCA_NS::BondModel::AtomShare share(const double *t, double dw)
 
 // eqs. (9)-(12) on one pair as pair mca applies them: the kinetics, then (a pair that
 // fractures) the debonding with both automata's equivalent strain increment de
+// (a 2D record along n = y with normal stress sigma, tangential tau)
 double pair_kinetics(LAMMPS_NS::MCA_NS::BondModel *f, double klink, double sigma, int ta, int tb,
                      const LAMMPS_NS::MCA_NS::BondModel::AtomShare &a,
-                     const LAMMPS_NS::MCA_NS::BondModel::AtomShare &b, double de)
+                     const LAMMPS_NS::MCA_NS::BondModel::AtomShare &b, double de, double tau = 0.0)
 {
-  const double k1 = f->kinetics(klink, sigma, ta, tb, a, b, 1);
+  using namespace LAMMPS_NS::MCA_NS;
+  double h[nhistory<2>()] = {};
+  h[H_SIGMA] = sigma;
+  h[H_KLINK] = klink;
+  h[H_TAUL] = tau;
+  const double n[3] = {0.0, 1.0, 0.0};
+  const double k1 = f->kinetics<2>(h, n, ta, tb, a, b, 1);
   return (k1 == LAMMPS_NS::MCA_NS::BondModel::FRACTURES) ? f->debond(klink, ta, tb, de, de, 1) : k1;
 }
 
@@ -137,7 +144,8 @@ double strength(int dim, bool tension)
 void check_strength(int dim, double sign)
 {
   Sim sim(MPI_COMM_SELF);
-  sim.cmd(block(dim));
+  sim.cmd(block(dim) + "run 0");
+  const double linked0 = sim.eval("f_bond[5]");
   // failure strain ~ 3e-3-8e-3 at 50/s (1e-6 per step), then eps_max more to debond fully
   const Trace t = affine(sim, dim, sign * 50.0, sign > 0 ? 6000 : 12000, 20);
   const double sf = strength(dim, sign > 0);
@@ -147,14 +155,19 @@ void check_strength(int dim, double sign)
               100 * (t.onset / sf - 1), 100 * (t.peak / sf - 1), t.k.back());
   // the criterion starts debonding at the strength
   EXPECT_NEAR(t.onset / sf, 1.0, 0.05);
-  EXPECT_GT(sim.eval("f_bond[3]"), 100.0);    // links counted as broken
-  EXPECT_EQ(sim.eval("f_bond[4]"), 0.0);      // nothing bonds (FRAC FRAC has no bonding keys)
+  // links counted as broken: the linked pairs lost (nothing bonds: FRAC FRAC has no bonding
+  // keys)
+  EXPECT_GT(sim.eval("f_bond[3]"), 0.0);
+  EXPECT_EQ(sim.eval("f_bond[3]"), linked0 - sim.eval("f_bond[5]"));
+  EXPECT_EQ(sim.eval("f_bond[4]"), 0.0);
   if (sign > 0) {
     // tension: eps_max is shorter than the failure strain, so the onset is the peak, and
-    // the bar separates: the interior carries no tension at the end
+    // the bar separates: the interior carries no tension at the end. The links across the
+    // load broke; those normal to it (n in the cross-section: 2 of the 6 hexagonal faces, 4 of
+    // the 12 fcc ones), laterally contracted, hold
     EXPECT_NEAR(t.peak / sf, 1.0, 0.05);
     EXPECT_LT(std::fabs(t.s.back()), 1.0e-6 * ST);
-    EXPECT_LT(t.k.back(), 0.1);
+    EXPECT_NEAR(t.k.back(), 1.0 / 3.0, 0.01);
   } else {
     // compression: the contact part keeps carrying the load while the links debond
     EXPECT_LT(t.k.back(), 0.5);
@@ -240,13 +253,13 @@ TEST(Fracture, strain_increments_on_demand_debond_as_the_full_tensors)
 }
 
 // kinetic debonding: past the criterion k_link falls linearly in eps_eq with slope 1/eps_max.
-// Unequal biaxial tension (lateral rate half the axial one) stretches every pair direction
-// of the lattice, so all interior pairs debond together and the mean is the per-pair law.
+// Equal biaxial tension stretches every pair direction of the lattice alike, so all interior
+// pairs debond together and the mean is the per-pair law.
 TEST(Fracture, kinetics_slope)
 {
   Sim sim(MPI_COMM_SELF);
   sim.cmd(block(2));
-  const Trace t = affine(sim, 2, 50.0, 6000, 20, true, 0.5);
+  const Trace t = affine(sim, 2, 50.0, 6000, 20, true, 1.0);
   // samples strictly inside the debonding interval: 0.1 < k < 0.9
   double e0 = 0, k0 = 0, e1 = 0, k1 = 0;
   int n_in = 0;
@@ -277,7 +290,8 @@ TEST(Fracture, crack_carries_compression_not_tension)
   Sim sim(MPI_COMM_SELF);
   sim.cmd(block(2));
   Trace t = affine(sim, 2, 50.0, 6000, 20);
-  ASSERT_LT(t.k.back(), 0.1);    // separated (links along the crack plane may remain)
+  // separated: the links across the crack plane broke, those along it (1/3) remain
+  ASSERT_NEAR(t.k.back(), 1.0 / 3.0, 0.01);
   const double s_broken = t.s.back();
   // reverse: the same motion back and beyond, into compression
   end_motion(sim);
@@ -479,13 +493,25 @@ TEST(BondKinetics, formulas)
   };
   EXPECT_DOUBLE_EQ(frac(1.0, 1.0e8, 1.99e8, 1.0e-5), 1.0);             // below sigma_t
   EXPECT_DOUBLE_EQ(frac(1.0, 1.0e8, 2.01e8, 1.0e-5), 1.0 - 1.0e-2);    // dk = -de / eps_max
-  // stretched pair: the ligament stress is the tensor / k_link (0.5 x 2.1e8 = 1.05e8 < sigma_t
-  // nominal, 2.1e8 on the ligament)
-  EXPECT_DOUBLE_EQ(frac(0.5, 1.0e8, 1.05e8, 1.0e-5), 0.5 - 1.0e-2);
+  // stretched, partly linked pair: the traction on its face is the ligament's (the record's
+  // sigma, tau), the rest of the pair tensor nominal. Uniaxial: sigma_t on the ligament
+  EXPECT_DOUBLE_EQ(frac(0.5, 2.01e8, 1.05e8, 1.0e-5), 0.5 - 1.0e-2);
+  EXPECT_DOUBLE_EQ(frac(0.5, 1.99e8, 1.05e8, 1.0e-5), 0.5);
+  // finite as k_link -> 0: a fresh link with a moderate traction holds whatever its k_link
+  EXPECT_DOUBLE_EQ(frac(1.0e-6, 1.0e8, 1.0e3, 1.0e-5), 1.0e-6);
+  // its shear traction enters: sigma = 1e6, tau on the ligament: s_yy = sigma, s_xy = -tau
+  // (t = z x n = -x), phi = 1.5 sqrt(sigma^2 + 3 tau^2) + 1.5 sigma / 3 - 4e8 changes sign
+  // between tau = 1.2e8 and 1.6e8
+  auto frac_tau = [&](double k, double sigma, double tau) {
+    const double t[6] = {0, 0, 0, 0, 0, 0};
+    return pair_kinetics(f, k, sigma, 2, 2, share(t, 0.0), share(t, 0.0), 1.0e-5, tau);
+  };
+  EXPECT_DOUBLE_EQ(frac_tau(0.3, 1.0e6, 1.2e8), 0.3);
+  EXPECT_DOUBLE_EQ(frac_tau(0.3, 1.0e6, 1.6e8), 0.3 - 1.0e-2);
   // compressed pair: nominal tensor (the contact part shares the load): uniaxial sigma_c
   EXPECT_DOUBLE_EQ(frac(0.5, -1.0e8, -3.99e8, 1.0e-5), 0.5);
   EXPECT_DOUBLE_EQ(frac(0.5, -1.0e8, -4.01e8, 1.0e-5), 0.5 - 1.0e-2);
-  EXPECT_DOUBLE_EQ(frac(0.005, 1.0e8, 1.0e7, 1.0e-5), 0.0);    // broken, not negative
+  EXPECT_DOUBLE_EQ(frac(0.005, 2.5e8, 1.0e7, 1.0e-5), 0.0);    // broken, not negative
   // a FRAC-BOND pair (no interface block): breakable by FRAC's strengths, not bondable
   const double t[6] = {0, 2.01e8, 0, 0, 0, 0};
   EXPECT_DOUBLE_EQ(pair_kinetics(f, 1.0, 1.0e8, 1, 2, share(t, 0), share(t, 0), 1.0e-5), 0.99);
@@ -509,9 +535,10 @@ TEST(BondKinetics, bound_never_skips_a_failing_pair)
     double ta[6], tb[6];
     random_tensor_pair(rng, u, n % 3, ta, tb);
     // scale the pair onto the surface, then just inside or outside it
+    // (the bound is of the pair tensor: fully linked pairs, and partly linked compressed ones)
     const double sigma = (n % 2) ? 1.0e8 : -1.0e8;
-    const double klink = 0.25 + 0.75 * std::fabs(u(rng));
-    const double scale = (sigma > 0.0) ? 0.5 / klink : 0.5;
+    const double klink = (sigma > 0.0) ? 1.0 : 0.25 + 0.75 * std::fabs(u(rng));
+    const double scale = 0.5;
     auto phi = [&](const double *a, const double *b) {
       return pair_phi(A, sc, scale, a, b);
     };

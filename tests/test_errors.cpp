@@ -174,6 +174,11 @@ TEST(BadInput, compute_without_pair)
                    run_deck,
                "requires pair_style mca");
   EXPECT_ERROR(good_block + "compute c all mca/atom stress\n", "unknown name stress");
+  EXPECT_ERROR(good_block + "pair_style zero 0.001\npair_coeff * *\ncompute e all mca/energy\n" +
+                   run_deck,
+               "Compute mca/energy requires pair_style mca");
+  EXPECT_ERROR(good_block + "compute e all mca/energy all\n",
+               "Compute mca/energy takes no arguments");
 }
 
 // dt above 0.25 of the stable estimate: a warning (not an error), and extract() gives it
@@ -377,19 +382,24 @@ TEST(Restart, older_pair_format_is_a_clear_error)
     sim.cmd(good_block + pair + run_deck + "\nwrite_restart " + file);
   }
   EXPECT_EQ(deck_error("read_restart " + file + "\n" + run_deck), "");
-  // the pair section: the style name "mca" with its terminating zero, then the format (-2)
+  // the pair section: the style name "mca" with its terminating zero, then the format (-3)
   std::string bytes;
   {
     std::ifstream in(file, std::ios::binary);
     bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   }
-  int format = -2;
+  int format = -3;
   const std::string key = std::string("mca", 4) + std::string(reinterpret_cast<char *>(&format), 4);
   const size_t at = bytes.find(key);
-  ASSERT_NE(at, std::string::npos) << "no pair mca section of format 2 in " << file;
+  ASSERT_NE(at, std::string::npos) << "no pair mca section of format 3 in " << file;
   ASSERT_EQ(bytes.find(key, at + 1), std::string::npos);
+  // format 2 (records without the volumetric shares)
+  format = -2;
+  bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
+  std::ofstream(file, std::ios::binary) << bytes;
+  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 2", "reads format 3 only");
   format = 0;    // as format 1 began: the packing (AUTO)
   bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
   std::ofstream(file, std::ios::binary) << bytes;
-  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 1", "reads format 2 only");
+  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 1", "reads format 3 only");
 }

@@ -397,8 +397,9 @@ TEST(BadInput, rigid_tool_and_porosity)
       {half + "compute p all mca/porosity region nowhere", "region nowhere does not exist"},
       {half + "compute p all mca/porosity region far resolution 0", "resolution 0 out of range"},
       // found by the style fuzzer (tests/fuzz): h = 2e-40 overflowed the grid index
-      {half + "compute p all mca/porosity region far resolution 1e-12\nthermo_style custom step "
-              "c_p[1]\nrun 0",
+      {half +
+           "compute p all mca/porosity region far resolution 1e-12\nthermo_style custom step "
+           "c_p[1]\nrun 0",
        "sample points in region far (valid: at most 1e+09"},
       {half + "compute p all mca/porosity region far size 1", "unknown keyword size"},
       {half + "compute p all mca/porosity", "usage"},

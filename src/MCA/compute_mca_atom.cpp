@@ -36,11 +36,15 @@ enum Column {
   NCONTACT,
   DAMAGE,
   MATERIAL,
+  WPLAS,
+  WFRIC,
+  WFRAC,
+  WVISC,
   NCOLUMNS
 };
-const char *const names[NCOLUMNS] = {"sxx",   "syy",      "szz",    "sxy",     "sxz", "syz",
-                                     "seq",   "smean",    "eps_eq", "epl",     "wpl", "dw",
-                                     "nlink", "ncontact", "damage", "material"};
+const char *const names[NCOLUMNS] = {
+    "sxx", "syy", "szz",   "sxy",      "sxz",    "syz",      "seq",   "smean", "eps_eq", "epl",
+    "wpl", "dw",  "nlink", "ncontact", "damage", "material", "wplas", "wfric", "wfrac",  "wvisc"};
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -55,7 +59,7 @@ ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
     if (c == NCOLUMNS)
       error->all(FLERR,
                  "Compute mca/atom: unknown name {} (valid: sxx syy szz sxy sxz syz seq smean "
-                 "eps_eq epl wpl dw nlink ncontact damage material)",
+                 "eps_eq epl wpl dw nlink ncontact damage material wplas wfric wfrac wvisc)",
                  arg[iarg]);
     columns.push_back(c);
   }
@@ -114,6 +118,14 @@ double ComputeMCAAtom::value(int i, int column) const
       return (si[S_AREA0] > 0.0) ? 1.0 - si[S_AREA] / si[S_AREA0] : 0.0;
     case MATERIAL:
       return pair->material_of_type(atom->type[i]);
+    case WPLAS:
+      return si[S_WPLAS];
+    case WFRIC:
+      return si[S_WFRIC];
+    case WFRAC:
+      return si[S_WFRAC];
+    case WVISC:
+      return si[S_WVISC];
     default:
       return 0.0;
   }

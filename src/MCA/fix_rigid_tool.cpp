@@ -45,6 +45,13 @@ void rotation(const double *u, double a, double *R)
   R[8] = c + t * u[2] * u[2];
 }
 
+inline void rotate(const double *R, const double *b, double *r)
+{
+  r[0] = R[0] * b[0] + R[1] * b[1] + R[2] * b[2];
+  r[1] = R[3] * b[0] + R[4] * b[1] + R[5] * b[2];
+  r[2] = R[6] * b[0] + R[7] * b[1] + R[8] * b[2];
+}
+
 inline void cross(const double *a, const double *b, double *c)
 {
   c[0] = a[1] * b[2] - a[2] * b[1];
@@ -145,7 +152,7 @@ FixRigidTool::~FixRigidTool()
 
 int FixRigidTool::setmask()
 {
-  return INITIAL_INTEGRATE | POST_FORCE;
+  return INITIAL_INTEGRATE | POST_FORCE | FINAL_INTEGRATE;
 }
 
 /* ----------------------------------------------------------------------
@@ -178,21 +185,29 @@ double FixRigidTool::elapsed() const
   return update->atime + (update->ntimestep - update->atimestep) * update->dt - t_origin;
 }
 
+// D(t): t without a ramp, t^2 / 2T then t - T/2 with one (the integral of the rate fraction)
+double FixRigidTool::progress(double t) const
+{
+  if (ramp > 0.0) return (t < ramp) ? 0.5 * t * t / ramp : t - 0.5 * ramp;
+  return t;
+}
+
+// |omega| and the unit rotation axis u (z for no rotation)
+double FixRigidTool::axis(double *u) const
+{
+  const double wn = std::sqrt(omg[0] * omg[0] + omg[1] * omg[1] + omg[2] * omg[2]);
+  u[0] = wn > 0.0 ? omg[0] / wn : 0.0;
+  u[1] = wn > 0.0 ? omg[1] / wn : 0.0;
+  u[2] = wn > 0.0 ? omg[2] / wn : 1.0;
+  return wn;
+}
+
 void FixRigidTool::motion(double t, double *c, double *R, double *V, double *W) const
 {
-  // ramp: rate fraction s(t) and its integral D(t)
-  double s = 1.0, D = t;
-  if (ramp > 0.0) {
-    if (t < ramp) {
-      s = t / ramp;
-      D = 0.5 * t * t / ramp;
-    } else {
-      D = t - 0.5 * ramp;
-    }
-  }
-  const double wn = std::sqrt(omg[0] * omg[0] + omg[1] * omg[1] + omg[2] * omg[2]);
-  const double u[3] = {wn > 0.0 ? omg[0] / wn : 0.0, wn > 0.0 ? omg[1] / wn : 0.0,
-                       wn > 0.0 ? omg[2] / wn : 1.0};
+  const double s = (ramp > 0.0 && t < ramp) ? t / ramp : 1.0;    // rate fraction
+  const double D = progress(t);
+  double u[3];
+  const double wn = axis(u);
   rotation(u, wn * D, R);
   for (int k = 0; k < 3; k++) {
     c[k] = c0[k] + vel[k] * D;
@@ -201,7 +216,8 @@ void FixRigidTool::motion(double t, double *c, double *R, double *V, double *W) 
   }
 }
 
-// x = c + R xbody, v = V + W x (R xbody), spin = W
+// the physical state at the current time: x = c + R xbody (if positions), v = V + W x (R xbody),
+// spin = W
 void FixRigidTool::set_state(bool positions)
 {
   double c[3], R[9], V[3], W[3];
@@ -210,22 +226,51 @@ void FixRigidTool::set_state(bool positions)
   int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double *b = xbody[i];
-    const double r[3] = {R[0] * b[0] + R[1] * b[1] + R[2] * b[2],
-                         R[3] * b[0] + R[4] * b[1] + R[5] * b[2],
-                         R[6] * b[0] + R[7] * b[1] + R[8] * b[2]};
-    double wxr[3];
+    double r[3], wxr[3];
+    rotate(R, xbody[i], r);
     cross(W, r, wxr);
-    if (positions) {
-      double xold[3] = {x[i][0], x[i][1], x[i][2]};
-      for (int k = 0; k < 3; k++) x[i][k] = c[k] + r[k];
-      domain->remap_near(x[i], xold);
-    }
+    if (positions) place(x[i], c, r);
     for (int k = 0; k < 3; k++) {
       v[i][k] = V[k] + wxr[k];
       omega[i][k] = W[k];
     }
   }
+}
+
+// the step from t - dt to t: x = c + R xbody at t, and the chord velocity and spin the pair
+// must see over the step (velocity Verlet gives every integrated automaton
+// v(t - dt/2) = (x(t) - x(t - dt)) / dt at force time; the end-of-step velocity would read a
+// rigid co-rotation as normal motion, about omega^2 dt^2 / 2 per step)
+void FixRigidTool::set_chord_state()
+{
+  const double t = elapsed(), dt = update->dt;
+  double c[3], R[9], V[3], W[3], cp[3], Rp[9];
+  motion(t, c, R, V, W);
+  motion(t - dt, cp, Rp, V, W);
+  double u[3];
+  const double wn = axis(u);
+  const double dangle = wn * (progress(t) - progress(t - dt));
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    double r[3], rp[3];
+    rotate(R, xbody[i], r);
+    rotate(Rp, xbody[i], rp);
+    place(x[i], c, r);
+    for (int k = 0; k < 3; k++) {
+      v[i][k] = ((c[k] - cp[k]) + (r[k] - rp[k])) / dt;
+      omega[i][k] = u[k] * dangle / dt;
+    }
+  }
+}
+
+// x = c + r, mapped to the image of the old x (the tool may cross a periodic boundary)
+void FixRigidTool::place(double *x, const double *c, const double *r) const
+{
+  double xold[3] = {x[0], x[1], x[2]};
+  for (int k = 0; k < 3; k++) x[k] = c[k] + r[k];
+  domain->remap_near(x, xold);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -239,7 +284,13 @@ void FixRigidTool::setup(int /*vflag*/)
 
 void FixRigidTool::initial_integrate(int /*vflag*/)
 {
-  set_state(true);
+  set_chord_state();
+}
+
+// output between steps reads the physical velocities and spins
+void FixRigidTool::final_integrate()
+{
+  set_state(false);
 }
 
 void FixRigidTool::post_force(int /*vflag*/)

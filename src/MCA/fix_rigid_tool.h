@@ -25,6 +25,7 @@ class FixRigidTool : public Fix {
   void init() override;
   void setup(int) override;
   void initial_integrate(int) override;
+  void final_integrate() override;
   void post_force(int) override;
   double compute_vector(int) override;
   void *extract(const char *, int &) override;
@@ -55,8 +56,12 @@ class FixRigidTool : public Fix {
   double work, power_prev;         // cumulative work of [7] (J), last power (W)
 
   double elapsed() const;
-  void set_state(bool positions);    // x (if positions), v, omega of the tool atoms now
-  void tally();                      // force and torque on the tool, power and work
+  double progress(double t) const;    // D(t), the integral of the ramp's rate fraction
+  double axis(double *u) const;       // |omega| and its unit axis
+  void set_state(bool positions);     // x (if positions), v, omega of the tool atoms now
+  void set_chord_state();             // x now, v and spin: the chord of the last step
+  void place(double *x, const double *c, const double *r) const;
+  void tally();    // force and torque on the tool, power and work
 };
 
 }    // namespace LAMMPS_NS

@@ -88,26 +88,58 @@ namespace MCA_NS {
     const PairParams &pair_params(int ta, int tb) const { return params[ta * (ntypes + 1) + tb]; }
 
     // eq. (9), its criterion: Drucker-Prager on the pair tensor sigma^ij = (sigma^i + sigma^j)/2:
-    // phi = 0.5 (a+1) sigma_eq + 1.5 (a-1) sigma_mean - sigma_c > 0. A stretched pair
-    // (sigma > 0) carries its load on the ligament S0 k_link alone (the contact part takes
-    // no tension): the criterion sees the ligament stress, the pair tensor / k_link. A
-    // compressed pair shares the load with its contact part: nominal.
-    static bool fractures(const PairParams &p, double klink, double sigma, const AtomShare &a,
+    // phi = 0.5 (a+1) sigma_eq + 1.5 (a-1) sigma_mean - sigma_c > 0. A stretched, partly linked
+    // pair (0 < k_link < 1, sigma > 0) carries its load on the ligament S0 k_link alone (the
+    // contact part takes no tension): the criterion sees the pair tensor with the traction on
+    // the pair's own face replaced by the ligament's, the record's sigma n + tau_l
+    // (ligament_tensor; finite as k_link -> 0). A fully linked or compressed pair: the pair
+    // tensor. h: the record; n: its unit normal (3 components)
+    template <int D>
+    static bool fractures(const PairParams &p, const double *h, const double *n, const AtomShare &a,
                           const AtomShare &b)
     {
-      const double scale = (sigma > 0.0) ? 0.5 / klink : 0.5;
-      // the von Mises stress is a norm of the deviator: seq(sa + sb) <= seq(sa) + seq(sb), so
-      // phi <= phi_max below; the pair tensor is needed only where phi_max is not clearly
-      // negative (the margin covers the round-off of phi_max)
-      const double t1 = 0.5 * (p.A + 1.0) * scale * (a.seq + b.seq);
-      const double t2 = 1.5 * (p.A - 1.0) * scale * (a.mean + b.mean);
-      const double phi_max = t1 + t2 - p.sigma_c;
-      if (!(phi_max > -1.0e-12 * (t1 + std::fabs(t2) + p.sigma_c))) return false;
+      const double klink = h[H_KLINK];
       double s[6];
-      for (int k = 0; k < 6; k++) s[k] = scale * (a.s[k] + b.s[k]);
+      if (klink < 1.0 && h[H_SIGMA] > 0.0) {
+        for (int k = 0; k < 6; k++) s[k] = 0.5 * (a.s[k] + b.s[k]);
+        ligament_tensor<D>(h, n, s);
+      } else {
+        // the von Mises stress is a norm of the deviator: seq(sa + sb) <= seq(sa) + seq(sb), so
+        // phi <= phi_max below; the pair tensor is needed only where phi_max is not clearly
+        // negative (the margin covers the round-off of phi_max)
+        const double t1 = 0.25 * (p.A + 1.0) * (a.seq + b.seq);
+        const double t2 = 0.75 * (p.A - 1.0) * (a.mean + b.mean);
+        const double phi_max = t1 + t2 - p.sigma_c;
+        if (!(phi_max > -1.0e-12 * (t1 + std::fabs(t2) + p.sigma_c))) return false;
+        for (int k = 0; k < 6; k++) s[k] = 0.5 * (a.s[k] + b.s[k]);
+      }
       const double phi =
           0.5 * (p.A + 1.0) * von_mises(s) + 1.5 * (p.A - 1.0) * tensor_mean(s) - p.sigma_c;
       return phi > 0.0;
+    }
+
+    // s (xx yy zz xy xz yz) with its traction on the plane n replaced by the ligament's
+    // t = sigma n + tau_l of record h: s + d (x) n + n (x) d - (d.n) n (x) n, d = t - s n, so
+    // that the result has traction t on n and keeps s on every plane normal to n
+    template <int D> static void ligament_tensor(const double *h, const double *n, double *s)
+    {
+      double t[3];
+      if (D == 2) {    // tau_l along t = z x n = (-n_y, n_x)
+        t[0] = h[H_SIGMA] * n[0] - h[H_TAUL] * n[1];
+        t[1] = h[H_SIGMA] * n[1] + h[H_TAUL] * n[0];
+        t[2] = 0.0;
+      } else {
+        for (int k = 0; k < 3; k++) t[k] = h[H_SIGMA] * n[k] + h[H_TAUL + k];
+      }
+      const double sn[3] = {s[0] * n[0] + s[3] * n[1] + s[4] * n[2],
+                            s[3] * n[0] + s[1] * n[1] + s[5] * n[2],
+                            s[4] * n[0] + s[5] * n[1] + s[2] * n[2]};
+      const double d[3] = {t[0] - sn[0], t[1] - sn[1], t[2] - sn[2]};
+      const double dn = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+      // (i, j) of xx yy zz xy xz yz
+      static constexpr int I[6] = {0, 1, 2, 0, 0, 1}, J[6] = {0, 1, 2, 1, 2, 2};
+      for (int k = 0; k < 6; k++)
+        s[k] += d[I[k]] * n[J[k]] + n[I[k]] * d[J[k]] - dn * n[I[k]] * n[J[k]];
     }
 
     // eqs. (10)-(12), bonding of a compressed pair: -sigma >= sigma_link_min gains
@@ -130,14 +162,17 @@ namespace MCA_NS {
     }
 
     // The link kinetics of one pair in pair mca's correction pass: the fracture test (9),
-    // then bonding (10)-(12). Returns the new k_link, or FRACTURES. count: 1 if this rank
-    // counts the pair's events (each pair is counted once)
-    double kinetics(double klink, double sigma, int ta, int tb, const AtomShare &a,
+    // then bonding (10)-(12). Returns the new k_link, or FRACTURES. h: the record, n: its unit
+    // normal (3 components); count: 1 if this rank counts the pair's events (each pair is
+    // counted once)
+    template <int D>
+    double kinetics(const double *h, const double *n, int ta, int tb, const AtomShare &a,
                     const AtomShare &b, int count)
     {
       const PairParams &p = pair_params(ta, tb);
-      if (klink > 0.0 && p.breakable && fractures(p, klink, sigma, a, b)) return FRACTURES;
-      return bond(p, klink, sigma, a.dw, b.dw, count);
+      const double klink = h[H_KLINK];
+      if (klink > 0.0 && p.breakable && fractures<D>(p, h, n, a, b)) return FRACTURES;
+      return bond(p, klink, h[H_SIGMA], a.dw, b.dw, count);
     }
 
     // eq. (9), its kinetics: the debonding of a pair that fractures,
@@ -152,7 +187,7 @@ namespace MCA_NS {
       return klink;
     }
 
-    // A bound of fractures() for a fully linked pair (k_link = 1, so scale 1/2):
+    // A bound of fractures() for a fully linked pair (the pair tensor):
     // phi_max = g_a + g_b with each automaton's share g = (A+1)/4 seq + 3(A-1)/4 mean -
     // sigma_c/2. False when that share is clearly negative for every breakable partner type:
     // a fully linked pair of two automata for which it is false cannot pass fractures() (the

@@ -28,11 +28,13 @@ namespace MCA_NS {
       eta.assign(n, 0.0);
       has_interface.assign(n, 0);
       link_initial.assign(n, 0);
+      viscous = false;
       for (size_t k = 0; k < n; k++)
         if (const Interface *f = type_ifc[k]) {
           has_interface[k] = 1;
           mu[k] = f->mu;
           eta[k] = f->eta;
+          viscous = viscous || f->eta > 0.0;
           link_initial[k] = f->link_initial ? 1 : 0;
         }
     }
@@ -46,13 +48,55 @@ namespace MCA_NS {
     double viscosity(int ta, int tb) const { return eta[ta * stride + tb]; }
 
     // the contact part of record h: no tension where the pair is unlinked, then the Coulomb
-    // limit |tau_c| <= mu |sigma| of the compressive part
-    template <int D> void limit(double *h, int ta, int tb) const
+    // limit |tau_c| <= mu |sigma| of the compressive part; true if it slipped
+    template <int D> bool limit(double *h, int ta, int tb) const
     {
       if (!(h[H_KLINK] > 0.0) && h[H_SIGMA] > 0.0) h[H_SIGMA] = 0.0;
-      coulomb_limit<ntangential<D>()>(&h[h_tauc<D>()], compressive(h[H_SIGMA]),
-                                      mu[ta * stride + tb]);
+      return coulomb_limit<ntangential<D>()>(&h[h_tauc<D>()], compressive(h[H_SIGMA]),
+                                             mu[ta * stride + tb]);
     }
+
+    // Coulomb slip work (J) of a contact part that slipped in a step, from its trial traction
+    // tau_tr (before the limit) and the returned one in record h: the spring energy the return
+    // removed less half the work of the traction it removed over the step's tangential
+    // displacement dl = v_t dt (2D: along t), which the trapezoidal rule of the integrator
+    // counts as work done (modification_work); S0: the face area, kt: the pair stiffness.
+    // Steady slip at tau: S0 (1 - k) tau |dl|
+    template <int D>
+    static double slip_work(const double *h, const double *tau_tr, double S0, double kt,
+                            const double *n, const double *vt, double dt)
+    {
+      constexpr int DT = ntangential<D>();
+      const double *tau = &h[h_tauc<D>()];
+      double dl[3];
+      if (D == 2)
+        dl[0] = -(vt[0] * dt) * n[1] + (vt[1] * dt) * n[0];
+      else
+        for (int d = 0; d < 3; d++) dl[d] = vt[d] * dt;
+      double e = 0.0, w = 0.0;
+      for (int d = 0; d < DT; d++) {
+        e += tau_tr[d] * tau_tr[d] - tau[d] * tau[d];
+        w += dl[d] * (tau_tr[d] - tau[d]);
+      }
+      return S0 * (1.0 - h[H_KLINK]) * (e / (2.0 * kt) - 0.5 * w);
+    }
+
+    // viscous traction work of a contact part over a step dt (J): S0 (1 - k) eta |v_t|^2 dt,
+    // the power of the force's viscous term (force) against the contact-point velocity
+    template <int D>
+    static double viscous_work(const double *h, double S0, const double *n, const double *vt,
+                               double visc, double dt)
+    {
+      double v2;
+      if (D == 2) {
+        const double vts = -vt[0] * n[1] + vt[1] * n[0];
+        v2 = vts * vts;
+      } else {
+        v2 = dot<3>(vt, vt);
+      }
+      return S0 * (1.0 - h[H_KLINK]) * visc * v2 * dt;
+    }
+    bool any_viscous() const { return viscous; }
 
     // The force on a of one pair, F = S (sigma n + tau): the linked part on S0 k_link, the
     // contact part on S0 (1 - k_link) with no tension and the viscous traction eta v_t.
@@ -94,6 +138,7 @@ namespace MCA_NS {
     int stride = 0;
     std::vector<double> mu, eta;    // Coulomb coefficient, viscous friction (Pa s/m)
     std::vector<int> has_interface, link_initial;
+    bool viscous = false;    // some interface has eta > 0
   };
 
 }    // namespace MCA_NS

@@ -53,6 +53,8 @@ namespace MCA_NS {
       bulk.assign(n, 0.0);
       shear.assign(n, 0.0);
       rigid.assign(n, 0);
+      cmean.assign(n, 0.0);
+      nu_zz.assign(n, 0.0);
       for (size_t t = 1; t < n; t++) {
         const Material &m = *type_mat[t];
         twoG[t] = 2.0 * m.G;
@@ -61,6 +63,9 @@ namespace MCA_NS {
         bulk[t] = m.K;
         shear[t] = m.G;
         rigid[t] = m.rigid ? 1 : 0;
+        // the rigid tool carries no mean-stress part and no plane-strain sigma_zz
+        cmean[t] = m.rigid ? 0.0 : m.lambda() / m.K;
+        nu_zz[t] = m.rigid ? 0.0 : 0.5 * m.lambda() / (m.lambda() + m.G);
       }
     }
 
@@ -129,36 +134,52 @@ namespace MCA_NS {
       }
     }
 
-    // stored energy of one pair's springs (J): the stored sigma less its mean-stress part
-    // sigma_B (the volumetric energy is the automata's, automaton_energy), on the parts that
-    // carry it; S0: the face area; theta_a, theta_b: the automata's volumetric strains
+    // Stored elastic energy, a function of the current state: each pair's springs (pair_energy)
+    // less their mean-stress part, plus each automaton's mean-stress part (automaton_energy)
+    // from its current mean stress sigma_m. In a uniform elastic field (sigma_m = K theta, the
+    // pair law sigma = 2G eps_nn + (K - 2G/3) theta) the sum is G e:e + K theta^2 / 2 per volume
+    // exactly, by the closure identity of the faces (doc/Howto_mca.rst, "Energy").
+    //
+    // One pair (J): S0 [k (sigma - sB)^2 + (1 - k) sc (sc - 2 sB) + k |tau_l|^2 +
+    // (1 - k) |tau_c|^2] / (2 kt), sc = min(sigma, 0) the contact part's normal stress,
+    // sB = wa c_a sigma_m,a + wb c_b sigma_m,b the pair's mean-stress part,
+    // c = (K - 2G/3) / K. The contact part's normal term is continuous as it opens and zero
+    // when a contact forms or separates (sc = 0); S0: the face area; ma, mb: the automata's
+    // mean stresses
     template <int D>
-    double pair_energy(const double *h, const PairLaw &law, double S0, int ta, int tb,
-                       double theta_a, double theta_b) const
+    double pair_energy(const double *h, const PairLaw &law, double S0, int ta, int tb, double ma,
+                       double mb) const
     {
       constexpr int DT = ntangential<D>();
       const double klink = h[H_KLINK];
       const double sigma = h[H_SIGMA];
-      const double sB = law.wa * lam[ta] * theta_a + law.wb * lam[tb] * theta_b;
-      const double wn = klink + ((sigma < 0.0) ? 1.0 - klink : 0.0);
+      const double sB = law.wa * cmean[ta] * ma + law.wb * cmean[tb] * mb;
       const double ss = sigma - sB;
+      const double sc = sigma < 0.0 ? sigma : 0.0;
       return S0 *
-          (wn * ss * ss + klink * dot<DT>(&h[H_TAUL], &h[H_TAUL]) +
-           (1.0 - klink) * dot<DT>(&h[h_tauc<D>()], &h[h_tauc<D>()])) /
+          (klink * (ss * ss + dot<DT>(&h[H_TAUL], &h[H_TAUL])) +
+           (1.0 - klink) * (sc * (sc - 2.0 * sB) + dot<DT>(&h[h_tauc<D>()], &h[h_tauc<D>()]))) /
           (2.0 * law.kt);
     }
 
-    // volumetric (mean-stress) energy of an automaton of volume Omega, Omega (K - 2G/3) theta^2 / 2
-    double automaton_energy(double omega, int t, double theta) const
+    // mean-stress energy of an automaton of volume Omega and mean stress sigma_m:
+    // Omega (K - 2G/3) theta^2 / 2 with theta = sigma_m / K (none for the rigid tool)
+    double automaton_energy(double omega, int t, double sm) const
     {
-      return 0.5 * omega * lam[t] * theta * theta;
+      const double theta = sm / bulk[t];
+      return rigid[t] ? 0.0 : 0.5 * omega * lam[t] * theta * theta;
     }
 
-    // 2D plane strain: d sigma_zz = (K - 2G/3)(de_xx + de_yy) = (K - 2G/3) d theta
-    double dsigma_zz(int t, double dtheta) const { return lam[t] * dtheta; }
+    // 2D plane strain (eps_zz = 0): sigma_zz = nu (sigma_xx + sigma_yy) + its plastic part zp
+    double sigma_zz(int t, double sxx, double syy, double zp) const
+    {
+      return nu_zz[t] * (sxx + syy) + zp;
+    }
 
-    // per type (1..ntypes): 2G, 1/(2G), K - 2G/3, K, G, rigid (the tool)
-    std::vector<double> twoG, inv2G, lam, bulk, shear;
+    // per type (1..ntypes): 2G, 1/(2G), K - 2G/3, K, G, rigid (the tool); the mean-stress
+    // fraction c = (K - 2G/3)/K of the pair law and the plane-strain Poisson ratio nu =
+    // (K - 2G/3) / (2 (K + G/3)) (both 0 for the tool)
+    std::vector<double> twoG, inv2G, lam, bulk, shear, cmean, nu_zz;
     std::vector<int> rigid;
 
    private:

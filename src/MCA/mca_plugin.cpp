@@ -6,6 +6,7 @@
 #include "version.h"
 
 #include "compute_mca_atom.h"
+#include "compute_mca_energy.h"
 #include "compute_mca_porosity.h"
 #include "fix_mca_bond.h"
 #include "fix_mca_plasticity.h"
@@ -51,6 +52,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &pair_mca_creator, true);
   add(reg, lmp, handle, "compute", "mca/atom", "MCA per-automaton output",
       (void *) &creator<ComputeMCAAtom>, false);
+  add(reg, lmp, handle, "compute", "mca/energy", "MCA stored energy and dissipation",
+      (void *) &creator<ComputeMCAEnergy>, false);
   add(reg, lmp, handle, "compute", "mca/porosity", "MCA porosity and crack content of a region",
       (void *) &creator<ComputeMCAPorosity>, false);
   add(reg, lmp, handle, "fix", "mca/plasticity", "MCA von Mises plasticity (Wilkins radial return)",

@@ -35,12 +35,13 @@ namespace MCA_NS {
     return H_TAUL + 2 * ntangential<D>();
   }
 
-  // Per-automaton store (fix STORE/ATOM: migrates and restarts with the automata); 16 values,
-  // two cache lines: the first holds what every step writes, the second the plastic state,
-  // the fixed initial area and the counts made on demand.
+  // Per-automaton store (fix STORE/ATOM: migrates and restarts with the automata); 20 values:
+  // the first cache line holds what every step writes, then the plastic state, the fixed
+  // initial area, the counts made on demand and the dissipation tallies.
   enum Store {
-    S_SIGMA = 0,    // 6: average stress tensor xx yy zz xy xz yz (Pa); 2D: zz is state
-    S_THETA = 6,    // accumulated volumetric strain (mean-stress energy)
+    S_SIGMA = 0,    // 6: average stress tensor xx yy zz xy xz yz (Pa); 2D: zz from the in-plane
+                    // stress and S_ZZPL
+    S_ZZPL = 6,     // 2D: plastic part of sigma_zz, sigma_zz - nu (sigma_xx + sigma_yy) (Pa)
     S_EPSEQ,        // accumulated equivalent strain
     S_EPL,          // equivalent plastic strain (plasticity)
     S_DW,           // plastic work increment of this step (J/m^3)
@@ -50,8 +51,16 @@ namespace MCA_NS {
     S_NCONTACT,     // contact (unlinked) pairs
     S_AREA,         // linked area now (m^2)
     S_PAIRAREA,     // area of all pairs now, linked and contact (m^2)
+    S_WPLAS,        // spring energy the plastic correction removed from its pairs (J/m^3)
+    S_WFRIC,        // Coulomb slip work of its contact parts (J/m^3, half of each pair's)
+    S_WFRAC,        // energy released by its links' debonding less that taken by bonding (J/m^3)
+    S_WVISC,        // viscous (eta) traction work of its contact parts (J/m^3)
     NSTORE
   };
+
+  // the per-step dissipation sums of pair mca (J, both automata's shares): the order of the
+  // store's S_WPLAS, S_WFRIC, S_WFRAC, S_WVISC
+  enum Dissipation { W_PLAS = 0, W_FRIC, W_FRAC, W_VISC, NDISSIPATION };
 
 }    // namespace MCA_NS
 }    // namespace LAMMPS_NS

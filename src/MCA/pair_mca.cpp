@@ -47,7 +47,7 @@ const char *const cite_mca =
     "}\n\n";
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
 const char *const STORE_ID = "MCA_ATOM";
-constexpr int RESTART_FORMAT = 2;    // write_restart
+constexpr int RESTART_FORMAT = 3;    // write_restart
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -82,7 +82,8 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
 
   nmax = 0;
   de = stress = counts = nullptr;
-  dtheta = theta = invvol = Mfac = smean = nullptr;
+  dtheta = emean = lmean = invvol = Mfac = smean = nullptr;
+  wdis = lig = nullptr;
   tens = nullptr;
   depsv = dwv = tseq = nullptr;
   hot = nullptr;
@@ -120,7 +121,10 @@ void PairMCA::destroy_scratch()
   memory->destroy(stress);
   memory->destroy(counts);
   memory->destroy(dtheta);
-  memory->destroy(theta);
+  memory->destroy(emean);
+  memory->destroy(lig);
+  memory->destroy(lmean);
+  memory->destroy(wdis);
   memory->destroy(invvol);
   memory->destroy(Mfac);
   memory->destroy(smean);
@@ -522,7 +526,10 @@ void PairMCA::grow_scratch()
   memory->create(stress, nmax, 6, "pair:mca:stress");
   memory->create(counts, nmax, 4, "pair:mca:counts");
   memory->create(dtheta, nmax, "pair:mca:dtheta");
-  memory->create(theta, nmax, "pair:mca:theta");
+  memory->create(emean, nmax, "pair:mca:emean");
+  memory->create(lig, nmax, 2, "pair:mca:lig");
+  memory->create(lmean, nmax, "pair:mca:lmean");
+  memory->create(wdis, nmax, NDISSIPATION, "pair:mca:wdis");
   memory->create(invvol, nmax, "pair:mca:invvol");
   memory->create(Mfac, nmax, "pair:mca:M");
   memory->create(smean, nmax, "pair:mca:smean");
@@ -561,6 +568,12 @@ void PairMCA::compute(int eflag, int vflag)
     step<3>(update_state, staged);
   finish_atoms(update_state, first_links, staged);
   if (staged && bond) bond->end_step();
+  if (eflag_either) {
+    if (domain->dimension == 2)
+      energy_pass<2>();
+    else
+      energy_pass<3>();
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -602,18 +615,19 @@ void PairMCA::non_finite(int i)
   error->one(FLERR,
              "Pair style mca: automaton {} has a non-finite state at step {}: x = ({}, {}, {}) m, "
              "v = ({}, {}, {}) m/s, omega = ({}, {}, {}) 1/s, pair force = ({}, {}, {}) N, "
-             "torque = ({}, {}, {}) N m, theta = {} (unstable time step, or a velocity or force "
+             "torque = ({}, {}, {}) N m, d theta = {} (unstable time step, or a velocity or force "
              "set to nan/inf?)",
              atom->tag[i], update->ntimestep, xi[0], xi[1], xi[2], v[i][0], v[i][1], v[i][2],
              omega[i][0], omega[i][1], omega[i][2], fi[0], fi[1], fi[2], ti[0], ti[1], ti[2],
-             fix_store->astore[i][S_THETA]);
+             dtheta[i]);
 }
 
 /* ----------------------------------------------------------------------
    restart: the format, settings, the materials (as material-file text, exact to 17
    digits), the type map. Per-pair history and per-automaton state are in the fixes.
-   Format 2 (written as -2, where format 1 began with the packing, >= 0): history records of
-   6 (2D) / 10 (3D) values, without format 1's orientation mark.
+   Format 3 (written as -3, where format 1 began with the packing, >= 0): history records of
+   8 (2D) / 12 (3D) values with the pairs' volumetric shares, and the store's dissipation
+   tallies (format 2 had neither; format 1 had an orientation mark).
 ------------------------------------------------------------------------- */
 
 void PairMCA::write_restart(FILE *fp)
@@ -642,11 +656,12 @@ void PairMCA::read_restart(FILE *fp)
   if (me == 0) utils::sfread(FLERR, &format, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&format, 1, MPI_INT, 0, world);
   if (format != -RESTART_FORMAT)
-    error->all(FLERR,
-               "Pair style mca: the restart file has pair mca restart format {} (this version "
-               "reads format {} only: its history records have no orientation mark); start from "
-               "the data file, or continue with the version that wrote the restart",
-               format >= 0 ? 1 : -format, RESTART_FORMAT);
+    error->all(
+        FLERR,
+        "Pair style mca: the restart file has pair mca restart format {} (this version "
+        "reads format {} only: its history records carry the pairs' volumetric shares); start from "
+        "the data file, or continue with the version that wrote the restart",
+        format >= 0 ? 1 : -format, RESTART_FORMAT);
   int ip[3] = {0, 0, 0};
   double dp[4] = {0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
@@ -711,12 +726,12 @@ void *PairMCA::extract(const char *str, int &dim)
 
 double PairMCA::memory_usage()
 {
-  // per-automaton scratch: de, stress, tens (6 each), counts (4), dtheta, theta, invvol, Mfac,
-  // smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their
+  // per-automaton scratch: de, stress, tens (6 each), counts (4), wdis (4), lig (2), dtheta, emean, lmean,
+  // invvol, Mfac, smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their
   // contact-point velocities and (3D) twists, and (staged step) their automata and the list
   // of the partly linked ones
   const double atoms =
-      static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 8) * sizeof(double) + sizeof(char));
+      static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 4 + 2 + 9) * sizeof(double) + sizeof(char));
   const double pairs = static_cast<double>(pair_h.capacity()) * sizeof(double *) +
       static_cast<double>(geometry2.capacity()) * sizeof(PairGeometry<2>) +
       static_cast<double>(geometry3.capacity()) * sizeof(PairGeometry<3>) +

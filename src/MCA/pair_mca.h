@@ -16,7 +16,8 @@
                         staged step (plasticity or bonds): trial increments and
                         tensors (7), radial return (8), pair corrections and link
                         kinetics (9)-(12)                       pair_mca_staged.cpp
-     finish_atoms()     2D sigma_zz, theta, store, energy       pair_mca_force.cpp
+     finish_atoms()     dissipation, eps_eq, store              pair_mca_force.cpp
+     energy_pass()      stored energy (energy steps)            pair_mca_output.cpp
    What only output reads is made on demand (current_store)     pair_mca_output.cpp
    Communication, one descriptor per stage                      pair_mca_comm.cpp
 ------------------------------------------------------------------------- */
@@ -144,8 +145,12 @@ class PairMCA : public Pair {
                             // (add_face_moments; the tensor: tensor_from_moments)
   double **counts;          // linked pairs, contact pairs, linked area, all pairs area
   double *dtheta;           // volumetric strain increment (forward-communicated)
-  double *theta;            // accumulated volumetric strain at the end of the step (energy steps
-                            // only: the pair energy; forward-communicated)
+  double *emean;            // ligament mean stress of the final tensor (energy steps: the
+                            // stored energy; forward-communicated)
+  double **lig;             // face area of the pairs that carries normal traction, and of all
+                            // pairs (ligament_fraction)
+  double *lmean;            // ligament mean stress of the trial tensor (staged step)
+  double **wdis;            // this step's dissipation of the pairs, per channel (Dissipation), J
   double *invvol;           // 1 / Omega of each owned automaton
   double *Mfac;             // plastic correction factor sigma_pl / sigma_eq (1 = elastic)
   double *smean;            // trial mean stress of each automaton (plastic correction)
@@ -284,6 +289,8 @@ class PairMCA : public Pair {
   struct PairArrays {
     MCA_NS::Rows<3> v, omega, f, torque;
     MCA_NS::Rows<6> stress, de;
+    MCA_NS::Rows<MCA_NS::NDISSIPATION> wdis;
+    MCA_NS::Rows<2> lig;
     const double *radius, *dtheta;
     const int *type;
     const MCA_NS::ElasticLaw *elastic;
@@ -319,7 +326,7 @@ class PairMCA : public Pair {
   template <int D> void prepare_increments(bool staged);
   template <int D> void increment_loop(const PairArrays &A, bool staged, size_t k0, size_t k1);
   template <int D, bool TENSOR>
-  void force_loop(const PairArrays &A, bool tally, bool strain, size_t k0, size_t k1);
+  void force_loop(const PairArrays &A, bool strain, bool dissipate, size_t k0, size_t k1);
   void atom_stage();
   void mark_hot(int i);
   template <int D> void force_pass(bool update_state);
@@ -355,7 +362,8 @@ class PairMCA : public Pair {
   template <int D>
   void add_strain(const PairArrays &A, const ActivePair<D> &p, const double *n,
                   const TrialVelocity<D> &tv, double qa, double qb);
-  template <int D> void plastic_correction(const ActivePair<D> &p);
+  template <int D>
+  void plastic_correction(const PairArrays &A, const ActivePair<D> &p, const TrialVelocity<D> &tv);
   template <int D, bool TENSOR>
   void apply_pair_force(const PairArrays &A, const ActivePair<D> &p, const double *n,
                         const double *F, double qa, double qb);
@@ -369,7 +377,21 @@ class PairMCA : public Pair {
   template <int D> void count_pairs_of();
   void count_pairs();
   template <int D> void stress_from_pairs();
-  template <int D> void tally_pair_energy(const ActivePair<D> &p);
+  template <int D> void energy_pass();
+  template <int D> void add_ligament_share(const PairArrays &A, const ActivePair<D> &p) const;
+  double ligament_fraction(int i) const { return lig[i][1] > 0.0 ? lig[i][0] / lig[i][1] : 1.0; }
+  template <int D> double pair_energy_now(const ActivePair<D> &p, const double *mean) const;
+  template <int D>
+  void set_link_tallied(const PairArrays &A, const ActivePair<D> &p, double k1,
+                        const TrialVelocity<D> &tv);
+  template <int D>
+  double modification_work(const PairArrays &A, const ActivePair<D> &p, const double *h0,
+                           const double *mean, const TrialVelocity<D> &tv) const;
+  static void add_dissipation(const PairArrays &A, int a, int b, int channel, double w)
+  {
+    A.wdis[a][channel] += 0.5 * w;
+    A.wdis[b][channel] += 0.5 * w;
+  }
   template <int D> double bond_kinetics(const ActivePair<D> &p, int count);
 };
 

@@ -25,13 +25,22 @@ using namespace MCA_NS;
 
 PairMCA::PairArrays PairMCA::pair_arrays() const
 {
-  return {Rows<3>(atom->v), Rows<3>(atom->omega),
-          Rows<3>(atom->f), Rows<3>(atom->torque),
-          Rows<6>(stress),  Rows<6>(de),
-          atom->radius,     dtheta,
-          atom->type,       &elastic,
-          &contact,         force->newton_pair ? INT_MAX : atom->nlocal,
-          update->dt,       cell.face};
+  return {Rows<3>(atom->v),
+          Rows<3>(atom->omega),
+          Rows<3>(atom->f),
+          Rows<3>(atom->torque),
+          Rows<6>(stress),
+          Rows<6>(de),
+          Rows<NDISSIPATION>(wdis),
+          Rows<2>(lig),
+          atom->radius,
+          dtheta,
+          atom->type,
+          &elastic,
+          &contact,
+          force->newton_pair ? INT_MAX : atom->nlocal,
+          update->dt,
+          cell.face};
 }
 
 /* ----------------------------------------------------------------------
@@ -47,10 +56,18 @@ MCA_ALWAYS_INLINE void PairMCA::update_record(const PairArrays &A, const ActiveP
   const int a = p.a, b = p.b;
   const int ta = A.type[a], tb = A.type[b];
   double *h = p.h;
-  const PairLaw law = A.elastic->law(ta, tb, A.radius[a], A.radius[b]);
+  const double ra = A.radius[a], rb = A.radius[b];
+  const PairLaw law = A.elastic->law(ta, tb, ra, rb);
   A.elastic->normal_step(h, law, ta, tb, tv.dr, A.dtheta[a], A.dtheta[b]);
   ElasticLaw::tangential_step<D>(h, law, p.n, tv.v, twist, A.dt);
-  if (h[H_KLINK] < 1.0) A.contact->limit<D>(h, ta, tb);
+  if (h[H_KLINK] < 1.0) {
+    double tau_tr[ntangential<D>()];
+    for (int d = 0; d < ntangential<D>(); d++) tau_tr[d] = h[h_tauc<D>() + d];
+    if (A.contact->limit<D>(h, ta, tb))
+      add_dissipation(A, a, b, W_FRIC,
+                      ContactLaw::slip_work<D>(h, tau_tr, A.face * (ra + rb) * (ra + rb), law.kt,
+                                               p.n, tv.v, A.dt));
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -62,6 +79,7 @@ void PairMCA::zero_sums(bool with_tensor, bool with_strain)
   // the rows are one block (memory->create)
   const size_t n = 6 * static_cast<size_t>(atom->nlocal + atom->nghost);
   if (with_tensor && n) std::fill_n(stress[0], n, 0.0);
+  if (with_tensor && n) std::fill_n(lig[0], n / 3, 0.0);
   if (with_strain && n) std::fill_n(de[0], n, 0.0);
 }
 
@@ -77,7 +95,7 @@ template <int D> void PairMCA::increment_pass()
   const PairArrays A = pair_arrays();
   for_pair_blocks([&](size_t k0, size_t k1) {
     increment_loop<D>(A, true, k0, k1);
-    force_loop<D, true>(A, false, strain_wanted, k0, k1);
+    force_loop<D, true>(A, strain_wanted, true, k0, k1);
   });
 }
 
@@ -119,9 +137,10 @@ MCA_HOT_LOOP void PairMCA::increment_loop(const PairArrays &A, bool staged, size
 ------------------------------------------------------------------------- */
 
 template <int D, bool TENSOR>
-MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool tally, bool strain, size_t k0,
+MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool strain, bool dissipate, size_t k0,
                                       size_t k1)
 {
+  const bool viscous = dissipate && contact.any_viscous();
   const double zero[3] = {0.0, 0.0, 0.0};
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   const PairStreams<D> ap = pairs<D>();
@@ -130,9 +149,17 @@ MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool tally, bool stra
     const ActivePair<D> p = ap[k];
     double n[3], qa, qb, F[3];
     record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
+    if (viscous && p.h[H_KLINK] < 1.0) {
+      const double visc = contact.viscosity(A.type[p.a], A.type[p.b]);
+      const double r0 = A.radius[p.a] + A.radius[p.b];
+      if (visc > 0.0)
+        add_dissipation(
+            A, p.a, p.b, W_VISC,
+            ContactLaw::viscous_work<D>(p.h, A.face * r0 * r0, n, tvs[k].v, visc, A.dt));
+    }
     if (strain) add_strain<D>(A, p, n, tvs[k], qa, qb);
     apply_pair_force<D, TENSOR>(A, p, n, F, qa, qb);
-    if (tally) tally_pair_energy<D>(p);
+    if (TENSOR) add_ligament_share<D>(A, p);
     // virial: force on a, x_a - x_b
     if (evflag)
       ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.r * p.n[0],
@@ -159,13 +186,13 @@ template <int D> void PairMCA::force_pass(bool update_state)
   const bool strain = update_state && strain_wanted;
   for_pair_blocks([&](size_t k0, size_t k1) {
     if (update_state) increment_loop<D>(A, false, k0, k1);
-    force_loop<D, false>(A, eflag_either, strain, k0, k1);
+    force_loop<D, false>(A, strain, update_state, k0, k1);
   });
 }
 
 /* ----------------------------------------------------------------------
-   per automaton: the 2D plane-strain sigma_zz (fused step), theta, eps_eq, the non-finite
-   check, energy (the initial linked area at the first step)
+   per automaton: the dissipation tallies, eps_eq, the non-finite check (the initial linked
+   area at the first step)
 ------------------------------------------------------------------------- */
 
 MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, bool staged)
@@ -173,26 +200,19 @@ MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, boo
   ncompute++;
   // in the staged step de was completed (reverse-communicated) before the return; neither
   // step makes the final tensor (current_store makes it on demand: only output reads it)
-  if (force->newton_pair && strain_wanted && !staged) reverse(CommStage().add(flat(de), 6));
+  if (force->newton_pair)
+    reverse(
+        CommStage().add_if(strain_wanted && !staged, flat(de), 6).add(flat(wdis), NDISSIPATION));
   const Rows<NSTORE> s(fix_store->astore);
   const Rows<3> x(atom->x), f(atom->f), torque(atom->torque);
-  const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const int twod = (domain->dimension == 2);
   for (int i = 0; i < nlocal; i++) {
-    double *si = &s[i][S_SIGMA];
-    // d sigma_zz = (K - 2G/3)(de_xx + de_yy) (staged: done, and returned, in atom_stage)
-    if (twod && update_state && !staged) si[2] += elastic.dsigma_zz(type[i], dtheta[i]);
-    s[i][S_THETA] += dtheta[i];    // zero in setup
-    if (!finite_state(s[i][S_THETA], x[i], f[i], torque[i])) non_finite(i);
+    if (!finite_state(dtheta[i], x[i], f[i], torque[i])) non_finite(i);
+    for (int c = 0; c < NDISSIPATION; c++) s[i][S_WPLAS + c] += wdis[i][c] * invvol[i];
     // (the staged step with fix mca/bond has it in depsv)
     if (strain_wanted && update_state)
       s[i][S_EPSEQ] += (staged && bond) ? depsv[i] : strain_increment(de[i], invvol[i], twod);
-    if (eflag_either) {
-      const double e = elastic.automaton_energy(cell_volume(i), type[i], s[i][S_THETA]);
-      if (eflag_global) eng_vdwl += e;
-      if (eflag_atom) eatom[i] += e;
-    }
   }
   if (first_links) {
     count_pairs();

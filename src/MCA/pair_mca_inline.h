@@ -104,36 +104,72 @@ inline void PairMCA::apply_pair_force(const PairArrays &A, const ActivePair<D> &
 }
 
 /* ----------------------------------------------------------------------
-   stored elastic energy of one pair (ElasticLaw::pair_energy), split between the automata
-   this rank owns
+   a pair's face in the automata's ligament fractions: its area S0, and the part of it that
+   carries the normal traction (all in compression, the linked k_link in tension)
 ------------------------------------------------------------------------- */
 
-template <int D> inline void PairMCA::tally_pair_energy(const ActivePair<D> &p)
+template <int D>
+inline void PairMCA::add_ligament_share(const PairArrays &A, const ActivePair<D> &p) const
+{
+  const double r0 = A.radius[p.a] + A.radius[p.b];
+  const double S0 = A.face * r0 * r0;
+  const double w = p.h[MCA_NS::H_SIGMA] > 0.0 ? p.h[MCA_NS::H_KLINK] : 1.0;
+  A.lig[p.a][0] += S0 * w;
+  A.lig[p.a][1] += S0;
+  A.lig[p.b][0] += S0 * w;
+  A.lig[p.b][1] += S0;
+}
+
+/* ----------------------------------------------------------------------
+   stored elastic energy of one pair now (ElasticLaw::pair_energy), mean: the automata's mean
+   stresses
+------------------------------------------------------------------------- */
+
+template <int D>
+inline double PairMCA::pair_energy_now(const ActivePair<D> &p, const double *mean) const
 {
   const int a = p.a, b = p.b;
   const int ta = atom->type[a], tb = atom->type[b];
   const double ra = atom->radius[a], rb = atom->radius[b];
-  const double e = elastic.pair_energy<D>(p.h, elastic.law(ta, tb, ra, rb), cell.face_area(ra + rb),
-                                          ta, tb, theta[a], theta[b]);
-  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  const double ea = (newton_pair || a < nlocal) ? 0.5 * e : 0.0;
-  const double eb = (newton_pair || b < nlocal) ? 0.5 * e : 0.0;
-  if (eflag_global) eng_vdwl += ea + eb;
-  if (eflag_atom) {
-    eatom[a] += ea;
-    eatom[b] += eb;
-  }
+  return elastic.pair_energy<D>(p.h, elastic.law(ta, tb, ra, rb), cell.face_area(ra + rb), ta, tb,
+                                mean[a], mean[b]);
+}
+
+/* ----------------------------------------------------------------------
+   the dissipation (J) of a change of a pair's record after this step's increments (the
+   plastic correction, a new link fraction): h0 the record before the change, p.h after. Its
+   stored energy drop less half the work of the force it removed over the step's relative
+   displacement u = dr n + v_t dt, which the integrator's trapezoidal rule counts as work done
+   on the pair: the balance closes to second order in the step. mean: the automata's mean
+   stresses
+------------------------------------------------------------------------- */
+
+template <int D>
+inline double PairMCA::modification_work(const PairArrays &A, const ActivePair<D> &p,
+                                         const double *h0, const double *mean,
+                                         const TrialVelocity<D> &tv) const
+{
+  ActivePair<D> p0 = p;
+  p0.h = const_cast<double *>(h0);
+  const double zero[3] = {0.0, 0.0, 0.0};
+  const double n[3] = {p.n[0], p.n[1], D == 3 ? p.n[D - 1] : 0.0};
+  double F0[3], F1[3];
+  traction_force<D>(A, p0, n, zero, F0);    // (the viscous term does not change)
+  traction_force<D>(A, p, n, zero, F1);
+  double w = 0.0;
+  for (int d = 0; d < D; d++) w += (F0[d] - F1[d]) * (tv.dr * n[d] + tv.v[d] * A.dt);
+  return pair_energy_now<D>(p0, mean) - pair_energy_now<D>(p, mean) - 0.5 * w;
 }
 
 namespace MCA_NS {
 
-  // the tensor (7) of an owned automaton from its summed face moments m into its store row
-  // si (from S_SIGMA), w = 1 / Omega; in 2D sigma_zz is state
-  inline void store_tensor(double *si, const double *m, double w, bool twod)
+  // the tensor (7) of an owned automaton of type t from its summed face moments m into its
+  // store row si (from S_SIGMA), w = 1 / Omega; in 2D with the plane-strain sigma_zz
+  inline void store_tensor(double *si, const double *m, double w, bool twod,
+                           const ElasticLaw &elastic, int t)
   {
-    const double zz = si[2];
     tensor_from_moments(m, w, twod, si);
-    if (twod) si[2] = zz;
+    if (twod) si[2] = elastic.sigma_zz(t, si[0], si[1], si[S_ZZPL - S_SIGMA]);
   }
 
   // the equivalent strain increment (eps_eq) of an owned automaton from its strain-increment

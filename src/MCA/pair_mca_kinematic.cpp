@@ -15,6 +15,7 @@
 #include "neigh_list.h"
 #include "update.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -36,6 +37,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   double **firsthist = fix_history->firstvalue;
 
   for (int i = 0; i < nall; i++) dtheta[i] = 0.0;
+  if (nall) std::fill_n(wdis[0], static_cast<size_t>(NDISSIPATION) * nall, 0.0);
   // the pair streams are written in place (no push_back: building a record on the stack
   // and copying it stalled on store forwarding); they only grow, so there is no allocation
   // in steady state
@@ -134,15 +136,11 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   if (update_state && na > nmoved) motion_pass<D>(nmoved, na);
   // in setup d theta is zero: nothing below changes the state
   if (force->newton_pair && update_state) reverse(CommStage().add(dtheta, 1));
-  // the owners' sums are complete: the 1/Omega of each face share, once per automaton
+  // the owners' sums are complete: the 1/Omega of each face share, once per automaton (the
+  // rigid tool's automata have no mean-stress term)
   if (update_state)
-    for (int i = 0; i < atom->nlocal; i++) dtheta[i] *= invvol[i];
-  // theta, updated in the store by finish_atoms, is needed before only for the energy
-  if (eflag_either) {
-    double **s = fix_store->astore;
-    for (int i = 0; i < atom->nlocal; i++) theta[i] = s[i][S_THETA] + dtheta[i];
-  }
-  forward(CommStage().add(dtheta, 1).add_if(eflag_either, theta, 1));
+    for (int i = 0; i < atom->nlocal; i++) dtheta[i] *= rigid[type[i]] ? 0.0 : invvol[i];
+  forward(CommStage().add(dtheta, 1));
 }
 
 /* ----------------------------------------------------------------------

@@ -1,7 +1,7 @@
 /* ----------------------------------------------------------------------
    MCA package for LAMMPS: pair mca, what only output reads, made on demand from the
    last step's pairs: the store's pair counts and areas and the average stress tensor
-   (7) (in 2D but its sigma_zz, which is state).
+   (7) with the 2D plane-strain sigma_zz.
 ------------------------------------------------------------------------- */
 
 #include "pair_mca_inline.h"
@@ -85,9 +85,54 @@ template <int D> MCA_HOT_LOOP void PairMCA::stress_from_pairs()
     double n[3], qa, qb, F[3];
     record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
     add_face_moments<D>(A.stress[p.a], qa, A.stress[p.b], qb, n, F);
+    add_ligament_share<D>(A, p);
   }
-  if (force->newton_pair) reverse(CommStage().add(flat(stress), 6));
+  if (force->newton_pair) reverse(CommStage().add(flat(stress), 6).add(flat(lig), 2));
   for (int i = 0; i < nlocal; i++)
-    store_tensor(&fix_store->astore[i][S_SIGMA], stress[i], invvol[i], D == 2);
+    store_tensor(&fix_store->astore[i][S_SIGMA], stress[i], invvol[i], D == 2, elastic,
+                 atom->type[i]);
   nstressed = ncompute;
 }
+
+/* ----------------------------------------------------------------------
+   stored elastic energy of the current state (ElasticLaw::pair_energy, automaton_energy):
+   the final tensor of every automaton and the ligament mean stress sigma_m / phi its
+   load-carrying faces see (phi: the fraction of its face area that carries normal
+   traction, ligament_fraction; a damaged automaton's nominal mean stress is phi times the
+   ligament's), to the ghosts; then each pair's energy, split between the automata this rank
+   owns, and each automaton's own, on the volume phi Omega that carries it
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::energy_pass()
+{
+  stress_from_pairs<D>();    // (with the ligament fractions)
+  double **s = fix_store->astore;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
+  for (int i = 0; i < nlocal; i++) {
+    const double phi = ligament_fraction(i);
+    emean[i] = phi > 0.0 ? tensor_mean(&s[i][S_SIGMA]) / phi : 0.0;
+  }
+  forward(CommStage().add(emean, 1));
+  const PairStreams<D> ap = pairs<D>();
+  for (size_t k = 0; k < nactive; k++) {
+    const ActivePair<D> p = ap[k];
+    const double e = pair_energy_now<D>(p, emean);
+    const double ea = (newton_pair || p.a < nlocal) ? 0.5 * e : 0.0;
+    const double eb = (newton_pair || p.b < nlocal) ? 0.5 * e : 0.0;
+    if (eflag_global) eng_vdwl += ea + eb;
+    if (eflag_atom) {
+      eatom[p.a] += ea;
+      eatom[p.b] += eb;
+    }
+  }
+  for (int i = 0; i < nlocal; i++) {
+    const double e =
+        elastic.automaton_energy(ligament_fraction(i) * cell_volume(i), type[i], emean[i]);
+    if (eflag_global) eng_vdwl += e;
+    if (eflag_atom) eatom[i] += e;
+  }
+}
+
+template void PairMCA::energy_pass<2>();
+template void PairMCA::energy_pass<3>();

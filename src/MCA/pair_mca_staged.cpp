@@ -22,14 +22,44 @@ using namespace MCA_NS;
 
 /* ----------------------------------------------------------------------
    the pair correction rule of the radial return (PlasticModel::pair_correction), then the
-   contact limit of a contact part
+   contact limit of a contact part; their dissipation (modification_work) tallied: the
+   plastic one to the automata by their share of the correction (an automaton that did not
+   yield, M = 1, takes none), the slip half and half
 ------------------------------------------------------------------------- */
 
-template <int D> inline void PairMCA::plastic_correction(const ActivePair<D> &p)
+template <int D>
+inline void PairMCA::plastic_correction(const PairArrays &A, const ActivePair<D> &p,
+                                        const TrialVelocity<D> &tv)
 {
   double *h = p.h;
-  PlasticModel::pair_correction<D>(h, Mfac[p.a], Mfac[p.b], smean[p.a], smean[p.b]);
-  if (h[H_KLINK] < 1.0) contact.limit<D>(h, atom->type[p.a], atom->type[p.b]);
+  const double Ma = Mfac[p.a], Mb = Mfac[p.b];
+  double h0[nhistory<D>()];
+  std::copy_n(h, nhistory<D>(), h0);
+  PlasticModel::pair_correction<D>(h, Ma, Mb, smean[p.a], smean[p.b]);
+  const double w = modification_work<D>(A, p, h0, lmean, tv);
+  const double fa = (1.0 - Ma) / ((1.0 - Ma) + (1.0 - Mb));
+  A.wdis[p.a][W_PLAS] += fa * w;
+  A.wdis[p.b][W_PLAS] += (1.0 - fa) * w;
+  if (h[H_KLINK] < 1.0) {
+    std::copy_n(h, nhistory<D>(), h0);
+    if (contact.limit<D>(h, A.type[p.a], A.type[p.b]))
+      add_dissipation(A, p.a, p.b, W_FRIC, modification_work<D>(A, p, h0, lmean, tv));
+  }
+}
+
+/* ----------------------------------------------------------------------
+   a pair's link fraction set to k1 (BondModel::set_link), its dissipation (modification_work)
+   tallied as released link energy (debonding; bonding takes energy: negative)
+------------------------------------------------------------------------- */
+
+template <int D>
+inline void PairMCA::set_link_tallied(const PairArrays &A, const ActivePair<D> &p, double k1,
+                                      const TrialVelocity<D> &tv)
+{
+  double h0[nhistory<D>()];
+  std::copy_n(p.h, nhistory<D>(), h0);
+  BondModel::set_link<D>(p.h, k1);
+  add_dissipation(A, p.a, p.b, W_FRAC, modification_work<D>(A, p, h0, lmean, tv));
 }
 
 /* ----------------------------------------------------------------------
@@ -43,7 +73,8 @@ template <int D> inline double PairMCA::bond_kinetics(const ActivePair<D> &p, in
   const int a = p.a, b = p.b;
   const BondModel::AtomShare sa = {tens[a], tseq[a], smean[a], dwv[a]};
   const BondModel::AtomShare sb = {tens[b], tseq[b], smean[b], dwv[b]};
-  return bond->kinetics(h[H_KLINK], h[H_SIGMA], atom->type[a], atom->type[b], sa, sb, count);
+  const double n[3] = {p.n[0], p.n[1], D == 3 ? p.n[D - 1] : 0.0};
+  return bond->kinetics<D>(h, n, atom->type[a], atom->type[b], sa, sb, count);
 }
 
 /* ----------------------------------------------------------------------
@@ -51,7 +82,7 @@ template <int D> inline double PairMCA::bond_kinetics(const ActivePair<D> &p, in
    (M != 1: the plastic correction (8)), and with fix mca/bond those with plastic work this
    step (bonding (10)-(12) needs dw_a + dw_b > 0) or for which a fully linked pair may meet
    the fracture test (9) (BondModel::may_break). The partly linked pairs (0 < k_link < 1:
-   their ligament stress is the tensor / k_link) are visited anyway, from their list. Any
+   their ligament's traction enters the criterion) are visited anyway, from their list. Any
    other pair keeps its trial state exactly in the correction pass.
 ------------------------------------------------------------------------- */
 
@@ -72,7 +103,7 @@ inline void PairMCA::mark_hot(int i)
 MCA_HOT_LOOP void PairMCA::atom_stage()
 {
   if (force->newton_pair)
-    reverse(CommStage().add(flat(stress), 6).add_if(strain_wanted, flat(de), 6));
+    reverse(CommStage().add(flat(stress), 6).add(flat(lig), 2).add_if(strain_wanted, flat(de), 6));
   const Rows<NSTORE> s(fix_store->astore);
   const Rows<6> stress(this->stress), tens(this->tens), de(this->de);
   const int nlocal = atom->nlocal;
@@ -91,8 +122,8 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
     for (int i = i0; i < i1; i++) {
       double *ti = tens[i];
       tensor_from_moments(stress[i], invvol[i], twod, ti);
-      // d sigma_zz = (K - 2G/3)(de_xx + de_yy): carried, not a sum over faces
-      if (twod) ti[2] = s[i][S_SIGMA + 2] + elastic.dsigma_zz(type[i], dtheta[i]);
+      // plane strain: sigma_zz = nu (sigma_xx + sigma_yy) + its plastic part (not a face sum)
+      if (twod) ti[2] = elastic.sigma_zz(type[i], ti[0], ti[1], s[i][S_ZZPL]);
       tseq[i] = von_mises(ti);
       if (bond && strain_wanted) depsv[i] = strain_increment(de[i], invvol[i], twod);
     }
@@ -103,7 +134,9 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
           ? plastic->radial_return(type[i], mask[i] & plastic_groupbit, ti, si, tseq[i])
           : 1.0;
       smean[i] = tensor_mean(ti);    // the return keeps the mean
-      if (twod) si[S_SIGMA + 2] = ti[2];
+      const double phi = ligament_fraction(i);
+      lmean[i] = phi > 0.0 ? smean[i] / phi : 0.0;
+      if (twod) s[i][S_ZZPL] = ti[2] - elastic.sigma_zz(type[i], ti[0], ti[1], 0.0);
       if (bond) dwv[i] = si[S_DW];
       mark_hot(i);
     }
@@ -111,6 +144,7 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
   forward(CommStage()
               .add(Mfac, 1)
               .add(smean, 1)
+              .add(lmean, 1)
               .add_if(bond, flat(this->tens), 6)
               .add_if(bond, tseq, 1)
               .add_if(bond && strain_wanted, depsv, 1)
@@ -128,8 +162,8 @@ template <int D> MCA_HOT_LOOP void PairMCA::correction_pass()
 {
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   nfracturing = 0;
-  // nothing to correct and no energy to tally: the trial state is final
-  if (nhot == 0 && npartial == 0 && !eflag_either) return;
+  // nothing to correct: the trial state is final
+  if (nhot == 0 && npartial == 0) return;
   const PairArrays A = pair_arrays();
   const PairStreams<D> ap = pairs<D>();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
@@ -137,13 +171,10 @@ template <int D> MCA_HOT_LOOP void PairMCA::correction_pass()
   size_t next_partial = 0;
   for (size_t k = 0; k < np; k++) {
     // the pairs of automata that are not hot, unless partly linked, keep their trial state
-    // exactly (mark_hot, BondModel::may_break): only their energy is tallied
+    // exactly (mark_hot, BondModel::may_break)
     const bool part = (next_partial < npartial && partial[next_partial] == static_cast<int>(k));
     next_partial += part;
-    if (!part && !hot[pair_atoms[k].a] && !hot[pair_atoms[k].b]) {
-      if (eflag_either) tally_pair_energy<D>(ap[k]);
-      continue;
-    }
+    if (!part && !hot[pair_atoms[k].a] && !hot[pair_atoms[k].b]) { continue; }
     const ActivePair<D> p = ap[k];
     const double k0 = p.h[H_KLINK];
     const double *vt = tvs[k].v;
@@ -158,7 +189,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::correction_pass()
     };
     if (Mfac[p.a] != 1.0 || Mfac[p.b] != 1.0) {
       remake_trial();
-      plastic_correction<D>(p);
+      plastic_correction<D>(A, p, tvs[k]);
     }
     if (bond) {
       const double k1 = bond_kinetics<D>(p, newton_pair || p.a < nlocal);
@@ -173,11 +204,10 @@ template <int D> MCA_HOT_LOOP void PairMCA::correction_pass()
       }
       if (k1 != k0) {
         if (!changed) remake_trial();
-        BondModel::set_link<D>(p.h, k1);
+        set_link_tallied<D>(A, p, k1, tvs[k]);
       }
     }
     if (changed) correct_force<D>(A, p, n, vt, Ft, qa, qb);
-    if (eflag_either) tally_pair_energy<D>(p);
   }
 }
 
@@ -257,13 +287,12 @@ template <int D> void PairMCA::fracture_pass()
     const double k0 = p.h[H_KLINK];
     const double k1 =
         bond->debond(k0, type[p.a], type[p.b], depsv[p.a], depsv[p.b], newton_pair || p.a < nlocal);
-    if (k1 != k0) BondModel::set_link<D>(p.h, k1);
+    if (k1 != k0) set_link_tallied<D>(A, p, k1, tvs[fr.k]);
     if (k1 != k0 || fr.plastic) {
       double n[3], qa, qb;
       pair_geometry<D>(A, p, n, qa, qb);
       correct_force<D>(A, p, n, tvs[fr.k].v, fr.Ft, qa, qb);
     }
-    if (eflag_either) tally_pair_energy<D>(p);
   }
 }
 

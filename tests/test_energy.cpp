@@ -1,0 +1,240 @@
+// The energy balance of pair mca (doc/Howto_mca.rst, "Energy"): stored elastic energy as a
+// function of the current state (the continuum energy of a uniformly strained block; nothing
+// left once a contact is released or a link is gone), and the dissipation channels of
+// compute mca/energy against their closed form (Coulomb slip mu N x) or the work done on the
+// automata (a block yielding). The rigid tool's chord velocity: a
+// ring linked to a spinning tool co-rotates without drifting.
+#include "mca_test.h"
+
+#include <cmath>
+#include <cstdio>
+
+using namespace mca_test;
+
+namespace {
+
+const double D = 1.0e-3;
+const double E = 72.0e9, NU = 0.33;    // NU33, FRAC, BILIN of tests/data
+
+std::string elastic_file()
+{
+  return repo_dir() + "/tests/data/elastic.mca";
+}
+
+std::string plastic_file()
+{
+  return repo_dir() + "/tests/data/plastic.mca";
+}
+
+// the applied velocity gradient L (1/s) as fix move on all automata, about the block's centre
+void affine(Sim &sim, int dim, const double L[3][3])
+{
+  const char *c[3] = {"x", "y", "z"};
+  double cen[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < dim; k++)
+    cen[k] = 0.5 *
+        (sim.eval(std::string("bound(all,") + c[k] + "min)") +
+         sim.eval(std::string("bound(all,") + c[k] + "max)"));
+  sim.cmd("fix x0 all store/state 0 x y z");
+  for (int k = 0; k < 3; k++) {
+    std::string v = "0.0";
+    for (int j = 0; j < dim; j++)
+      if (L[k][j] != 0.0)
+        v += "+" + num(L[k][j]) + "*(f_x0[" + std::to_string(j + 1) + "]-" + num(cen[j]) + ")";
+    sim.cmd(std::string("variable v") + c[k] + " atom " + v + "\nvariable d" + c[k] +
+            " atom time*v_v" + c[k]);
+  }
+  sim.cmd(std::string("fix mv all move variable v_dx v_dy ") + (dim == 2 ? "NULL" : "v_dz") +
+          " v_vx v_vy " + (dim == 2 ? "NULL" : "v_vz"));
+}
+
+// Stored energy of a uniformly strained block against the continuum: G e:e + lambda theta^2 / 2
+// per volume for the applied small strain (plane strain in 2D: eps_zz = 0), on the interior
+// automata (per-atom energy, compute pe/atom: half of each pair and the automaton's own part)
+double interior_energy_error(int dim, const double eps[3][3])
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd((dim == 2 ? hex_block_2d(20, 24, D) : fcc_block_3d(6, 6, 6, D)) +
+          "pair_style mca\npair_coeff * * " + elastic_file() + " NU33 NU33\ntimestep 1.0e-8\n");
+  const int nsteps = 1000;
+  const double T = nsteps * 1.0e-8;
+  double L[3][3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) L[i][j] = eps[i][j] / T;
+  affine(sim, dim, L);
+  const char *c[3] = {"x", "y", "z"};
+  std::string in = "region rin block ";
+  for (int k = 0; k < 3; k++)
+    in += (k < dim) ? num(sim.eval(std::string("bound(all,") + c[k] + "min)") + 2.1 * D) + " " +
+            num(sim.eval(std::string("bound(all,") + c[k] + "max)") - 2.1 * D) + " "
+                    : "INF INF ";
+  sim.cmd(in +
+          "units box\ngroup inner region rin\ncompute ea all pe/atom pair\n"
+          "compute e inner reduce sum c_ea\nthermo_style custom step pe c_e\nrun " +
+          std::to_string(nsteps));
+  const double G = E / (2 * (1 + NU)), lam = 2 * G * NU / (1 - 2 * NU);
+  double theta = 0.0, ee = 0.0;
+  for (int i = 0; i < 3; i++) theta += eps[i][i];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) ee += eps[i][j] * eps[j][i];
+  // the affine motion over T of the small strain: its end state is eps (to first order; the
+  // motion's rotation part is zero for a symmetric eps)
+  const double w = G * ee + 0.5 * lam * theta * theta;
+  const double omega = (dim == 2) ? std::sqrt(3.0) / 2.0 * D * D * D : D * D * D / std::sqrt(2.0);
+  const double n = sim.eval("count(inner)");
+  const double got = sim.eval("c_e") / (n * omega);
+  std::printf("[ stored energy %dD ] interior %.6g J/m^3, continuum %.6g J/m^3 (%+.4f%%), %g "
+              "automata\n",
+              dim, got, w, 100 * (got / w - 1), n);
+  return got / w - 1.0;
+}
+
+}    // namespace
+
+TEST(StoredEnergy, uniform_strain_is_the_continuum_energy)
+{
+  // biaxial with shear (2D: in plane); uniaxial-like and volumetric (3D)
+  const double e2[3][3] = {{4.0e-4, 1.5e-4, 0}, {1.5e-4, -2.0e-4, 0}, {0, 0, 0}};
+  const double e3[3][3] = {{3.0e-4, 1.0e-4, 0}, {1.0e-4, -1.0e-4, 0.5e-4}, {0, 0.5e-4, 2.0e-4}};
+  EXPECT_NEAR(interior_energy_error(2, e2), 0.0, 0.01);
+  EXPECT_NEAR(interior_energy_error(3, e3), 0.0, 0.01);
+}
+
+// A contact pressed to ~165 MPa and released, and a link pulled apart until it is gone: once
+// the pair has separated its automata carry no stress, sigma_zz included, and store nothing.
+TEST(StoredEnergy, released_contact_and_dropped_link_leave_nothing)
+{
+  for (const bool linked : {false, true}) {
+    Sim sim(MPI_COMM_SELF);
+    // two automata of different types along x: a contact (NU33 VISC has an interface, no
+    // initial links) or a link (the same type)
+    sim.cmd("units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
+            "comm_modify vel yes\nregion box block -0.01 0.01 -0.01 0.01 -0.0005 0.0005 units "
+            "box\ncreate_box 2 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms " +
+            std::string(linked ? "1" : "2") + " single " + num(D) +
+            " 0 0 units box\nset type * diameter " + num(D) +
+            "\nneighbor 1.0e-4 nsq\npair_style mca packing hex cutoff 1.5\npair_coeff * * " +
+            elastic_file() +
+            " NU33 VISC\ntimestep 1.0e-8\ncompute s all mca/atom sxx syy szz\n"
+            "compute sz all reduce max c_s[3]\ncompute sn all reduce min c_s[3]\n"
+            "compute sx all reduce min c_s[1]\nthermo_style custom step pe c_sx c_sz\n"
+            "group b id 2\nfix 2 all enforce2d\n");
+    // press (contact) or stretch (link), then pull b away beyond the range
+    const double v = linked ? 2.0 : -2.0;
+    sim.cmd("velocity b set " + num(v) + " 0 0 units box\nfix mv b move linear " + num(v) +
+            " 0 0 units box\nrun 1500");
+    const double sx = sim.eval("c_sx"), szz = sim.eval(linked ? "c_sz" : "c_sn");
+    const double pe_loaded = sim.eval("pe");
+    sim.cmd("unfix mv\nfix mv b move linear 20 0 0 units box\nrun 5000");
+    std::printf("[ released %s ] loaded: sigma_xx %.4g Pa, sigma_zz %.4g Pa, pe %.4g J; after: "
+                "sigma_zz %.3g Pa, pe %.3g J\n",
+                linked ? "link" : "contact", sx, szz, pe_loaded, sim.eval("c_sz"), sim.eval("pe"));
+    EXPECT_GT(std::fabs(szz), 1.0e7);    // the pair did load them
+    EXPECT_GT(pe_loaded, 0.0);
+    EXPECT_EQ(sim.eval("c_sz"), 0.0);
+    EXPECT_EQ(sim.eval("c_sn"), 0.0);
+    EXPECT_EQ(sim.eval("pe"), 0.0);
+  }
+}
+
+// Coulomb slip: a row slid over an unlinked block under the normal load N dissipates mu N x
+// (compute mca/energy [3]) for the slip x, once it slides steadily.
+TEST(Dissipation, coulomb_slip_work_is_mu_N_x)
+{
+  const double mu = 0.3, p = 1.0e7;
+  const int nx = 20, ny = 4;
+  Sim sim(MPI_COMM_SELF);
+  const double fy = -p * D * D;
+  sim.cmd("units si\ndimension 2\nboundary p s p\natom_style sphere\natom_modify map array\n"
+          "comm_modify vel yes\nlattice sq " +
+          num(D) + "\nregion box block 0 " + std::to_string(nx) + " -0.5 " + num(ny - 0.5) +
+          " -0.5 0.5\ncreate_box 2 box\ncreate_atoms 1 box\nset type 1 diameter " + num(D) +
+          "\nregion rtop block INF INF " + num((ny - 1.5) * D) +
+          " INF INF INF units box\nregion rbot block INF INF INF " + num(0.5 * D) +
+          " INF INF units box\ngroup top region rtop\ngroup bot region rbot\nset group top type "
+          "2\ngroup block subtract all top\ngroup mob subtract block bot\n"
+          "pair_style mca packing square\npair_coeff * * " +
+          elastic_file() +
+          " NU33 NU33\ntimestep 1.0e-8\nfix 1 mob nve/sphere\nfix 1t top nve\nfix 2 all "
+          "enforce2d\nfix 5 mob viscous 0.1\nfix 5t top viscous 0.1\nfix 6 bot setforce 0 0 0\n"
+          "fix 7 top aveforce NULL " +
+          num(fy) +
+          " NULL\ncompute en all mca/energy\nthermo_style custom step pe c_en[3]\nrun 10000\n"
+          "velocity top set 0.01 NULL NULL units box\nfix 8 top setforce 0.0 NULL NULL\n"
+          "run 10000");
+  const double w0 = sim.eval("c_en[3]"), x0 = sim.eval("xcm(top,x)");
+  const double b0 = sim.eval("xcm(block,x)");
+  sim.cmd("run 20000");
+  const double slip = (sim.eval("xcm(top,x)") - x0) - (sim.eval("xcm(block,x)") - b0);
+  const double N = -fy * sim.eval("count(top)");
+  const double w = sim.eval("c_en[3]") - w0, want = mu * N * slip;
+  std::printf("[ slip work ] %.6g J over a slip of %.4g m under N = %.4g N: mu N x = %.6g J "
+              "(%+.3f%%)\n",
+              w, slip, N, want, 100 * (w / want - 1));
+  EXPECT_NEAR(w / want, 1.0, 0.01);
+}
+
+// A block set stretching by its initial velocity yields, undamped: kinetic + stored + plastic
+// dissipation (compute mca/energy) stays constant. Measured: 0.67% of the dissipation (the
+// J2 work sigma_pl d eps_pl of the automata, Plasticity.energy_balance: 1.5%); what remains is
+// the stored energy's inexactness in the non-uniform field (Conservation.V8_energy_drift).
+TEST(Dissipation, plastic_block_balances)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(hex_block_2d(12, 25, D) + "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
+          plastic_file() +
+          " BILIN BILIN\nfix plast all mca/plasticity\nfix 1 all nve/sphere\nfix 2 all "
+          "enforce2d\ntimestep 1.0e-8\nvariable yc equal 0.5*(bound(all,ymin)+bound(all,ymax))\n"
+          "variable vy atom 4000.0*(y-${yc})\nvelocity all set NULL v_vy NULL units box\n"
+          "compute en all mca/energy\ncompute k all ke\ncompute re all erotate/sphere\n"
+          "variable etot equal c_k+c_re+c_en[1]+c_en[6]\nthermo_style custom step v_etot\n"
+          "thermo 100\nrun 0");
+  const double e0 = sim.eval("v_etot"), k0 = sim.eval("c_k");
+  double worst = 0.0;
+  for (int n = 0; n < 20; n++) {
+    sim.cmd("run 200");
+    worst = std::max(worst, std::fabs(sim.eval("v_etot") - e0));
+  }
+  const double wpl = sim.eval("c_en[2]");
+  std::printf("[ plastic balance ] initial KE %.5g J, plastic dissipation %.5g J (J2 work %.5g "
+              "J), largest |d E| %.3g J = %.3f%% of the dissipation\n",
+              k0, wpl, sim.eval("f_plast"), worst, 100 * worst / wpl);
+  EXPECT_GT(wpl, 0.2 * k0);
+  EXPECT_LT(worst, 0.01 * wpl);
+}
+
+// The rigid tool moves the pair with its chord velocity: a ring of automata linked to a
+// spinning tool disk co-rotates with it; its mean radius after 10 revolutions is the one after
+// the spin-up (the end-of-step velocity drifted it inward by ~omega^2 dt^2 / 2 of the radius
+// per step, 0.12 d here).
+TEST(RigidTool, linked_ring_corotates_without_drift)
+{
+  Sim sim(MPI_COMM_SELF);
+  const double dt = 2.4e-7, w = 1.0e-3 / dt;    // omega dt = 1e-3
+  const int rev = static_cast<int>(std::lround(2.0 * M_PI / (w * dt)));
+  sim.cmd("units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
+          "comm_modify vel yes\nlattice hex " +
+          num(D) +
+          "\nregion box block -10 10 -10 10 -0.5 0.5\ncreate_box 2 box\nregion disk cylinder z 0 "
+          "0 " +
+          num(4.3 * D) +
+          " INF INF units box\ncreate_atoms 1 region disk\nregion core cylinder z 0 0 " +
+          num(3.2 * D) + " INF INF units box\nset region core type 2\nset type * diameter " +
+          num(D) + "\nneighbor 1.0e-4 bin\npair_style mca mass_scale 100\npair_coeff * * " +
+          elastic_file() + " NU33 TOOLR\ngroup tool type 2\ngroup ring type 1\ntimestep " +
+          num(dt) + "\nfix t tool rigid-tool center 0 0 0 vel 0 0 0 omega 0 0 " + num(w) +
+          " ramp " + num(2 * rev * dt) +
+          "\nfix 1 ring nve/sphere\nfix 2 all enforce2d\nvariable r atom sqrt(x*x+y*y)\n"
+          "compute r ring reduce ave v_r\nthermo_style custom step c_r\nthermo " +
+          std::to_string(rev) + "\nrun 0");
+  const double r_rest = sim.eval("c_r");
+  sim.cmd("run " + std::to_string(3 * rev));
+  const double r0 = sim.eval("c_r");
+  sim.cmd("run " + std::to_string(10 * rev));
+  const double r1 = sim.eval("c_r");
+  std::printf("[ ring ] mean radius at rest %.6g m, after spin-up %.6g m, 10 revolutions later "
+              "%.6g m: drift %.3g d\n",
+              r_rest, r0, r1, (r1 - r0) / D);
+  EXPECT_NEAR(r0, r_rest, 0.01 * D);    // linked: the ring stays on the tool
+  EXPECT_LT(std::fabs(r1 - r0), 1.0e-3 * D);
+}
