@@ -688,3 +688,67 @@ TEST(PairCounts, on_demand_counts_are_those_of_the_current_pairs)
   EXPECT_GE(changed, 3);
   EXPECT_LT(last, nlink0);
 }
+
+// A fresh weld under moderate tension (doc/fix_mca_bond.rst, "Ligament traction"): two blocks
+// pressed and sheared plastically until their joint is partly linked (k_link ~ 0.2), then
+// pulled: at a bulk tension of about 100 MPa, a quarter of the links' strength, every fresh
+// link holds, judged on its own traction (the earlier rule, the pair tensor / k_link, started
+// to debond them at that load: k_link 0.200 -> 0.177); pulled on beyond the strength, the
+// joint breaks.
+TEST(Fracture, fresh_weld_holds_under_moderate_tension)
+{
+  Sim sim(MPI_COMM_SELF);
+  const double sp = D * std::sqrt(3.0) / 2.0;
+  sim.cmd(hex_block_2d(12, 16, D) + "region up block INF INF " + num(7.5 * sp) +
+          " INF INF INF units box\nset region up type 2\nset type 2 diameter " + num(D) +
+          "\nneighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + repo_dir() +
+          "/tests/data/plastic.mca FRESH FRESH\nfix p all mca/plasticity\nfix bond all mca/bond\n"
+          "timestep 2.0e-8\n");
+  const double x0 = sim.eval("bound(all,xmin)") + 2.1 * D,
+               x1 = sim.eval("bound(all,xmax)") - 2.1 * D;
+  sim.cmd("region rj block " + num(x0) + " " + num(x1) + " " + num(6.6 * sp) + " " + num(8.4 * sp) +
+          " INF INF units box\ngroup joint region rj\nregion rb block " + num(x0) + " " + num(x1) +
+          " " + num(2.5 * sp) + " " + num(4.5 * sp) +
+          " INF INF units box\ngroup bulk region rb\ncompute s all mca/atom syy damage\n"
+          "compute sj joint reduce ave c_s[2]\ncompute sb bulk reduce ave c_s[1]\n"
+          "thermo_style custom step c_sj c_sb f_bond[3] f_bond[4]\nthermo 100000\nrun 0");
+  const double rate = 100.0;
+  const int per = static_cast<int>(1.0e-4 / (rate * 2.0e-8) + 0.5);    // 1e-4 strain
+  // press (elastic, about 440 MPa), then shear plastically until the joint is partly linked
+  double L[3][3] = {{-rate, 0, 0}, {0, -rate, 0}, {0, 0, 0}};
+  affine_motion(sim, 2, L);
+  sim.cmd("run " + std::to_string(45 * per));
+  end_motion(sim);
+  double S[3][3] = {{0, 0.5 * rate, 0}, {0.5 * rate, 0, 0}, {0, 0, 0}};
+  affine_motion(sim, 2, S);
+  double k = 0.0;
+  for (int n = 0; n < 200 && k < 0.2; n++) {
+    sim.cmd("run " + std::to_string(per));
+    k = -2.0 * sim.eval("c_sj");    // mean k_link across the joint (see V7)
+  }
+  end_motion(sim);
+  const double formed = sim.eval("f_bond[4]");
+  ASSERT_GT(formed, 15.0);
+  ASSERT_GT(k, 0.15);
+  ASSERT_LT(k, 0.4);
+  // pull (biaxial) until the bulk carries about 100 MPa of tension
+  double T[3][3] = {{rate, 0, 0}, {0, rate, 0}, {0, 0, 0}};
+  affine_motion(sim, 2, T);
+  double sb = -1.0e30;
+  for (int n = 0; n < 600 && sb < 1.0e8; n++) {
+    sim.cmd("run " + std::to_string(per / 4));
+    sb = sim.eval("c_sb");
+  }
+  const double k_pulled = -2.0 * sim.eval("c_sj"), broken = sim.eval("f_bond[3]");
+  std::printf("[ fresh weld ] %g pairs formed, joint k_link %.3f; pulled to %.4g Pa in the bulk: "
+              "k_link %.3f, links broken %g\n",
+              formed, k, sb, k_pulled, broken);
+  EXPECT_GT(sb, 0.9e8);
+  EXPECT_EQ(broken, 0.0);
+  EXPECT_NEAR(k_pulled, k, 1.0e-12);
+  // on, beyond the links' strength: the joint breaks
+  sim.cmd("run " + std::to_string(60 * per));
+  std::printf("[ fresh weld ] pulled on to %.4g Pa: links broken %g\n", sim.eval("c_sb"),
+              sim.eval("f_bond[3]"));
+  EXPECT_GT(sim.eval("f_bond[3]"), 0.0);
+}

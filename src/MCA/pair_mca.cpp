@@ -64,7 +64,10 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   // the records are canonical (a = lower tag) whichever atom's list holds them: FixNeighHistory
   // hands a record to the other atom through transfer_history, a verbatim copy
   nondefault_history_transfer = 1;
-  comm_forward = 11;    // with fix mca/bond: M, mean stress, tensor, its sigma_eq, d eps_eq, dw
+  // the widest stages (forward and reverse check against these): with fix mca/bond, M, mean
+  // stress, ligament mean stress, tensor, its sigma_eq, d eps_eq, dw forward; tensor,
+  // ligament areas and strain increments reverse
+  comm_forward = 12;
   comm_reverse = 16;
 
   packing = Packing::AUTO;

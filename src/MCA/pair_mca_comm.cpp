@@ -7,6 +7,7 @@
 #include "pair_mca.h"
 
 #include "comm.h"
+#include "error.h"
 
 using namespace LAMMPS_NS;
 
@@ -17,15 +18,23 @@ int PairMCA::CommStage::size() const
   return n;
 }
 
+// LAMMPS's buffers hold comm_forward / comm_reverse values per atom: a wider stage would
+// overrun them
 void PairMCA::forward(const CommStage &stage)
 {
   comm_now = stage;
+  if (stage.size() > comm_forward)
+    error->one(FLERR, "Pair style mca: forward stage of {} values exceeds comm_forward {}",
+               stage.size(), comm_forward);
   comm->forward_comm(this, stage.size());
 }
 
 void PairMCA::reverse(const CommStage &stage)
 {
   comm_now = stage;
+  if (stage.size() > comm_reverse)
+    error->one(FLERR, "Pair style mca: reverse stage of {} values exceeds comm_reverse {}",
+               stage.size(), comm_reverse);
   comm->reverse_comm(this, stage.size());
 }
 
