@@ -86,7 +86,8 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   nmax = 0;
   de = stress = counts = nullptr;
   dtheta = emean = lmean = invvol = Mfac = smean = nullptr;
-  wdis = lig = nullptr;
+  wdis = nullptr;
+  lig = nullptr;
   tens = nullptr;
   depsv = dwv = tseq = nullptr;
   hot = nullptr;
@@ -530,7 +531,7 @@ void PairMCA::grow_scratch()
   memory->create(counts, nmax, 4, "pair:mca:counts");
   memory->create(dtheta, nmax, "pair:mca:dtheta");
   memory->create(emean, nmax, "pair:mca:emean");
-  memory->create(lig, nmax, 2, "pair:mca:lig");
+  memory->create(lig, nmax, "pair:mca:lig");
   memory->create(lmean, nmax, "pair:mca:lmean");
   memory->create(wdis, nmax, NDISSIPATION, "pair:mca:wdis");
   memory->create(invvol, nmax, "pair:mca:invvol");
@@ -729,12 +730,12 @@ void *PairMCA::extract(const char *str, int &dim)
 
 double PairMCA::memory_usage()
 {
-  // per-automaton scratch: de, stress, tens (6 each), counts (4), wdis (4), lig (2), dtheta, emean, lmean,
+  // per-automaton scratch: de, stress, tens (6 each), counts (4), wdis (4), lig, dtheta, emean, lmean,
   // invvol, Mfac, smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their
   // contact-point velocities and (3D) twists, and (staged step) their automata and the list
   // of the partly linked ones
   const double atoms =
-      static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 4 + 2 + 9) * sizeof(double) + sizeof(char));
+      static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 4 + 10) * sizeof(double) + sizeof(char));
   const double pairs = static_cast<double>(pair_h.capacity()) * sizeof(double *) +
       static_cast<double>(geometry2.capacity()) * sizeof(PairGeometry<2>) +
       static_cast<double>(geometry3.capacity()) * sizeof(PairGeometry<3>) +

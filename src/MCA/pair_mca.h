@@ -147,8 +147,8 @@ class PairMCA : public Pair {
   double *dtheta;           // volumetric strain increment (forward-communicated)
   double *emean;            // ligament mean stress of the final tensor (energy steps: the
                             // stored energy; forward-communicated)
-  double **lig;             // face area of the pairs that carries normal traction, and of all
-                            // pairs (ligament_fraction)
+  double *lig;              // face area of the pairs that does not carry their normal traction
+                            // (the contact part of a stretched pair; ligament_fraction)
   double *lmean;            // ligament mean stress of the trial tensor (staged step)
   double **wdis;            // this step's dissipation of the pairs, per channel (Dissipation), J
   double *invvol;           // 1 / Omega of each owned automaton
@@ -290,7 +290,7 @@ class PairMCA : public Pair {
     MCA_NS::Rows<3> v, omega, f, torque;
     MCA_NS::Rows<6> stress, de;
     MCA_NS::Rows<MCA_NS::NDISSIPATION> wdis;
-    MCA_NS::Rows<2> lig;
+    double *lig;
     const double *radius, *dtheta;
     const int *type;
     const MCA_NS::ElasticLaw *elastic;
@@ -379,7 +379,15 @@ class PairMCA : public Pair {
   template <int D> void stress_from_pairs();
   template <int D> void energy_pass();
   template <int D> void add_ligament_share(const PairArrays &A, const ActivePair<D> &p) const;
-  double ligament_fraction(int i) const { return lig[i][1] > 0.0 ? lig[i][0] / lig[i][1] : 1.0; }
+  // the fraction of the cell's face area (packing_coordination faces of S0) that carries
+  // normal traction: an automaton with all its faces intact or compressed has 1 (missing
+  // faces do not count), a stretched pair's contact part counts as lost
+  double ligament_fraction(int i) const
+  {
+    const double d = 2.0 * atom->radius[i];
+    const double phi = 1.0 - lig[i] / (MCA_NS::packing_coordination(packing) * cell.face_area(d));
+    return phi > 0.0 ? phi : 0.0;
+  }
   template <int D> double pair_energy_now(const ActivePair<D> &p, const double *mean) const;
   template <int D>
   void set_link_tallied(const PairArrays &A, const ActivePair<D> &p, double k1,

@@ -32,7 +32,7 @@ PairMCA::PairArrays PairMCA::pair_arrays() const
           Rows<6>(stress),
           Rows<6>(de),
           Rows<NDISSIPATION>(wdis),
-          Rows<2>(lig),
+          lig,
           atom->radius,
           dtheta,
           atom->type,
@@ -79,7 +79,7 @@ void PairMCA::zero_sums(bool with_tensor, bool with_strain)
   // the rows are one block (memory->create)
   const size_t n = 6 * static_cast<size_t>(atom->nlocal + atom->nghost);
   if (with_tensor && n) std::fill_n(stress[0], n, 0.0);
-  if (with_tensor && n) std::fill_n(lig[0], n / 3, 0.0);
+  if (with_tensor && n) std::fill_n(lig, n / 6, 0.0);
   if (with_strain && n) std::fill_n(de[0], n, 0.0);
 }
 

@@ -104,20 +104,19 @@ inline void PairMCA::apply_pair_force(const PairArrays &A, const ActivePair<D> &
 }
 
 /* ----------------------------------------------------------------------
-   a pair's face in the automata's ligament fractions: its area S0, and the part of it that
-   carries the normal traction (all in compression, the linked k_link in tension)
+   a pair's face in the automata's ligament fractions (ligament_fraction): the area of a
+   stretched pair's contact part, S0 (1 - k_link), carries no normal traction
 ------------------------------------------------------------------------- */
 
 template <int D>
 inline void PairMCA::add_ligament_share(const PairArrays &A, const ActivePair<D> &p) const
 {
+  const double klink = p.h[MCA_NS::H_KLINK];
+  if (!(p.h[MCA_NS::H_SIGMA] > 0.0 && klink < 1.0)) return;
   const double r0 = A.radius[p.a] + A.radius[p.b];
-  const double S0 = A.face * r0 * r0;
-  const double w = p.h[MCA_NS::H_SIGMA] > 0.0 ? p.h[MCA_NS::H_KLINK] : 1.0;
-  A.lig[p.a][0] += S0 * w;
-  A.lig[p.a][1] += S0;
-  A.lig[p.b][0] += S0 * w;
-  A.lig[p.b][1] += S0;
+  const double lost = A.face * r0 * r0 * (1.0 - klink);
+  A.lig[p.a] += lost;
+  A.lig[p.b] += lost;
 }
 
 /* ----------------------------------------------------------------------
@@ -149,16 +148,30 @@ inline double PairMCA::modification_work(const PairArrays &A, const ActivePair<D
                                          const double *h0, const double *mean,
                                          const TrialVelocity<D> &tv) const
 {
+  using namespace MCA_NS;
+  constexpr int DT = ntangential<D>();
+  const double *h = p.h;
+  // the traction per face area of the record's two parts (ContactLaw::force without the
+  // viscous term, which does not change): normal, and tangential components
+  auto normal = [](const double *r) {
+    const double k = r[H_KLINK], s = r[H_SIGMA];
+    return k * s + (1.0 - k) * (s < 0.0 ? s : 0.0);
+  };
+  double w = (normal(h0) - normal(h)) * tv.dr;
+  double dl[3];
+  if (D == 2)
+    dl[0] = -(tv.v[0] * A.dt) * p.n[1] + (tv.v[1] * A.dt) * p.n[0];
+  else
+    for (int d = 0; d < DT; d++) dl[d] = tv.v[d] * A.dt;
+  for (int d = 0; d < DT; d++) {
+    const double t0 = h0[H_KLINK] * h0[H_TAUL + d] + (1.0 - h0[H_KLINK]) * h0[h_tauc<D>() + d];
+    const double t1 = h[H_KLINK] * h[H_TAUL + d] + (1.0 - h[H_KLINK]) * h[h_tauc<D>() + d];
+    w += (t0 - t1) * dl[d];
+  }
+  const double r0 = A.radius[p.a] + A.radius[p.b];
   ActivePair<D> p0 = p;
   p0.h = const_cast<double *>(h0);
-  const double zero[3] = {0.0, 0.0, 0.0};
-  const double n[3] = {p.n[0], p.n[1], D == 3 ? p.n[D - 1] : 0.0};
-  double F0[3], F1[3];
-  traction_force<D>(A, p0, n, zero, F0);    // (the viscous term does not change)
-  traction_force<D>(A, p, n, zero, F1);
-  double w = 0.0;
-  for (int d = 0; d < D; d++) w += (F0[d] - F1[d]) * (tv.dr * n[d] + tv.v[d] * A.dt);
-  return pair_energy_now<D>(p0, mean) - pair_energy_now<D>(p, mean) - 0.5 * w;
+  return pair_energy_now<D>(p0, mean) - pair_energy_now<D>(p, mean) - 0.5 * A.face * r0 * r0 * w;
 }
 
 namespace MCA_NS {

@@ -87,7 +87,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::stress_from_pairs()
     add_face_moments<D>(A.stress[p.a], qa, A.stress[p.b], qb, n, F);
     add_ligament_share<D>(A, p);
   }
-  if (force->newton_pair) reverse(CommStage().add(flat(stress), 6).add(flat(lig), 2));
+  if (force->newton_pair) reverse(CommStage().add(flat(stress), 6).add(lig, 1));
   for (int i = 0; i < nlocal; i++)
     store_tensor(&fix_store->astore[i][S_SIGMA], stress[i], invvol[i], D == 2, elastic,
                  atom->type[i]);

@@ -103,7 +103,7 @@ inline void PairMCA::mark_hot(int i)
 MCA_HOT_LOOP void PairMCA::atom_stage()
 {
   if (force->newton_pair)
-    reverse(CommStage().add(flat(stress), 6).add(flat(lig), 2).add_if(strain_wanted, flat(de), 6));
+    reverse(CommStage().add(flat(stress), 6).add(lig, 1).add_if(strain_wanted, flat(de), 6));
   const Rows<NSTORE> s(fix_store->astore);
   const Rows<6> stress(this->stress), tens(this->tens), de(this->de);
   const int nlocal = atom->nlocal;
