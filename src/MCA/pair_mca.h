@@ -379,15 +379,7 @@ class PairMCA : public Pair {
   template <int D> void stress_from_pairs();
   template <int D> void energy_pass();
   template <int D> void add_ligament_share(const PairArrays &A, const ActivePair<D> &p) const;
-  // the fraction of the cell's face area (packing_coordination faces of S0) that carries
-  // normal traction: an automaton with all its faces intact or compressed has 1 (missing
-  // faces do not count), a stretched pair's contact part counts as lost
-  double ligament_fraction(int i) const
-  {
-    const double d = 2.0 * atom->radius[i];
-    const double phi = 1.0 - lig[i] / (MCA_NS::packing_coordination(packing) * cell.face_area(d));
-    return phi > 0.0 ? phi : 0.0;
-  }
+  double ligament_fraction(int i) const;
   template <int D> double pair_energy_now(const ActivePair<D> &p, const double *mean) const;
   template <int D>
   void set_link_tallied(const PairArrays &A, const ActivePair<D> &p, double k1,

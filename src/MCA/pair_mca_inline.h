@@ -119,6 +119,16 @@ inline void PairMCA::add_ligament_share(const PairArrays &A, const ActivePair<D>
   A.lig[p.b] += lost;
 }
 
+// the fraction of the cell's face area (packing_coordination faces of S0) that carries
+// normal traction: an automaton with all its faces intact or compressed has 1 (missing
+// faces do not count), a stretched pair's contact part counts as lost
+inline double PairMCA::ligament_fraction(int i) const
+{
+  const double d = 2.0 * atom->radius[i];
+  const double phi = 1.0 - lig[i] / (MCA_NS::packing_coordination(packing) * cell.face_area(d));
+  return phi > 0.0 ? phi : 0.0;
+}
+
 /* ----------------------------------------------------------------------
    stored elastic energy of one pair now (ElasticLaw::pair_energy), mean: the automata's mean
    stresses
