@@ -228,6 +228,36 @@ class UniaxialRig {
   double dt, zlo, zhi, L0;
 };
 
+// Exact affine motion of all automata from their current positions (fix move):
+// x = x0 + (t - t0) L (x0 - c), c the centre of the block, L the velocity gradient (1/s).
+inline void affine_motion(Sim &sim, int dim, const double L[3][3])
+{
+  const char *c[3] = {"x", "y", "z"};
+  double cen[3] = {0.0, 0.0, 0.0};
+  for (int k = 0; k < dim; k++)
+    cen[k] = 0.5 *
+        (sim.eval(std::string("bound(all,") + c[k] + "min)") +
+         sim.eval(std::string("bound(all,") + c[k] + "max)"));
+  const std::string t0 = num(sim.eval("time"));
+  sim.cmd("fix x0 all store/state 0 x y z");
+  for (int k = 0; k < 3; k++) {
+    std::string v = "0.0";
+    for (int j = 0; j < dim; j++)
+      if (L[k][j] != 0.0)
+        v += "+" + num(L[k][j]) + "*(f_x0[" + std::to_string(j + 1) + "]-" + num(cen[j]) + ")";
+    sim.cmd(std::string("variable v") + c[k] + " atom " + v + "\nvariable d" + c[k] +
+            " atom (time-" + t0 + ")*v_v" + c[k]);
+  }
+  sim.cmd(std::string("fix mv all move variable v_dx v_dy ") + (dim == 2 ? "NULL" : "v_dz") +
+          " v_vx v_vy " + (dim == 2 ? "NULL" : "v_vz"));
+}
+
+// the end of affine_motion
+inline void end_motion(Sim &sim)
+{
+  sim.cmd("unfix mv\nunfix x0");
+}
+
 }    // namespace mca_test
 
 #endif

@@ -52,35 +52,6 @@ struct Trace {
   std::vector<double> s, k, e;    // per sample: axial stress, 1 - damage, eps_eq
 };
 
-// Exact affine motion of all automata from their current positions (fix move):
-// x = x0 + (t - t0) L (x0 - c), c the centre of the block, L the velocity gradient (1/s).
-void affine_motion(Sim &sim, int dim, const double L[3][3])
-{
-  const char *c[3] = {"x", "y", "z"};
-  double cen[3] = {0.0, 0.0, 0.0};
-  for (int k = 0; k < dim; k++)
-    cen[k] = 0.5 *
-        (sim.eval(std::string("bound(all,") + c[k] + "min)") +
-         sim.eval(std::string("bound(all,") + c[k] + "max)"));
-  const std::string t0 = num(sim.eval("time"));
-  sim.cmd("fix x0 all store/state 0 x y z");
-  for (int k = 0; k < 3; k++) {
-    std::string v = "0.0";
-    for (int j = 0; j < dim; j++)
-      if (L[k][j] != 0.0)
-        v += "+" + num(L[k][j]) + "*(f_x0[" + std::to_string(j + 1) + "]-" + num(cen[j]) + ")";
-    sim.cmd(std::string("variable v") + c[k] + " atom " + v + "\nvariable d" + c[k] +
-            " atom (time-" + t0 + ")*v_v" + c[k]);
-  }
-  sim.cmd(std::string("fix mv all move variable v_dx v_dy ") + (dim == 2 ? "NULL" : "v_dz") +
-          " v_vx v_vy " + (dim == 2 ? "NULL" : "v_vz"));
-}
-
-void end_motion(Sim &sim)
-{
-  sim.cmd("unfix mv\nunfix x0");
-}
-
 // uniaxial-stress motion along y (2D) or z (3D) at strain rate 'rate' (tension > 0), lateral
 // strain rate 'lateral' times it (0: -nu_eff, the uniaxial stress state); the interior
 // (2.1 d from the surfaces) is sampled every 'every' steps
@@ -325,24 +296,30 @@ struct Bonding {
   std::vector<double> w, g;    // samples: joint plastic work, gained fraction
 };
 
-// press: in-plane compressive strain (> 0), shear: pure-shear strain after it
-Bonding press_shear_pull(double press, double shear)
+// Two blocks of material mat (types 1 below, 2 above a joint line through the middle of a 12 x
+// 16 hexagonal block), unlinked across it, with plasticity and bonds; groups joint (the rows
+// either side of the joint line) and bulk (rows of the lower block), both 2.1 d from the ends
+void joint_blocks(Sim &sim, const std::string &mat)
 {
-  Sim sim(MPI_COMM_SELF);
   const double sp = D * std::sqrt(3.0) / 2.0;    // row spacing
   sim.cmd(hex_block_2d(12, 16, D) + "region up block INF INF " + num(7.5 * sp) +
           " INF INF INF units box\nset region up type 2\nset type 2 diameter " + num(D) +
           "\nneighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + repo_dir() +
-          "/tests/data/plastic.mca BOND BOND\nfix p all mca/plasticity\nfix bond all mca/bond\n"
-          "timestep 2.0e-8\n");
+          "/tests/data/plastic.mca " + mat + " " + mat +
+          "\nfix p all mca/plasticity\nfix bond all mca/bond\ntimestep 2.0e-8\n");
   const double x0 = sim.eval("bound(all,xmin)") + 2.1 * D,
                x1 = sim.eval("bound(all,xmax)") - 2.1 * D;
+  sim.cmd("region rj block " + num(x0) + " " + num(x1) + " " + num(6.6 * sp) + " " + num(8.4 * sp) +
+          " INF INF units box\ngroup joint region rj\nregion rb block " + num(x0) + " " + num(x1) +
+          " " + num(2.5 * sp) + " " + num(4.5 * sp) + " INF INF units box\ngroup bulk region rb\n");
+}
+
+// press: in-plane compressive strain (> 0), shear: pure-shear strain after it
+Bonding press_shear_pull(double press, double shear)
+{
+  Sim sim(MPI_COMM_SELF);
+  joint_blocks(sim, "BOND");
   sim.cmd(
-      "region rj block " + num(x0) + " " + num(x1) + " " + num(6.6 * sp) + " " + num(8.4 * sp) +
-      " INF INF units box\ngroup joint region rj\n"
-      "region rb block " +
-      num(x0) + " " + num(x1) + " " + num(2.5 * sp) + " " + num(4.5 * sp) +
-      " INF INF units box\ngroup bulk region rb\n"
       "compute s all mca/atom syy wpl damage\ncompute sj joint reduce ave c_s[1] c_s[2] c_s[3]\n"
       "compute sb bulk reduce ave c_s[1] c_s[2]\n"
       "thermo_style custom step c_sj[1] c_sb[1] f_bond[4] f_bond[6]\nthermo 100000\nrun 0");
@@ -698,18 +675,8 @@ TEST(PairCounts, on_demand_counts_are_those_of_the_current_pairs)
 TEST(Fracture, fresh_weld_holds_under_moderate_tension)
 {
   Sim sim(MPI_COMM_SELF);
-  const double sp = D * std::sqrt(3.0) / 2.0;
-  sim.cmd(hex_block_2d(12, 16, D) + "region up block INF INF " + num(7.5 * sp) +
-          " INF INF INF units box\nset region up type 2\nset type 2 diameter " + num(D) +
-          "\nneighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + repo_dir() +
-          "/tests/data/plastic.mca FRESH FRESH\nfix p all mca/plasticity\nfix bond all mca/bond\n"
-          "timestep 2.0e-8\n");
-  const double x0 = sim.eval("bound(all,xmin)") + 2.1 * D,
-               x1 = sim.eval("bound(all,xmax)") - 2.1 * D;
-  sim.cmd("region rj block " + num(x0) + " " + num(x1) + " " + num(6.6 * sp) + " " + num(8.4 * sp) +
-          " INF INF units box\ngroup joint region rj\nregion rb block " + num(x0) + " " + num(x1) +
-          " " + num(2.5 * sp) + " " + num(4.5 * sp) +
-          " INF INF units box\ngroup bulk region rb\ncompute s all mca/atom syy damage\n"
+  joint_blocks(sim, "FRESH");
+  sim.cmd("compute s all mca/atom syy damage\n"
           "compute sj joint reduce ave c_s[2]\ncompute sb bulk reduce ave c_s[1]\n"
           "thermo_style custom step c_sj c_sb f_bond[3] f_bond[4]\nthermo 100000\nrun 0");
   const double rate = 100.0;

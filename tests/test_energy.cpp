@@ -26,28 +26,6 @@ std::string plastic_file()
   return repo_dir() + "/tests/data/plastic.mca";
 }
 
-// the applied velocity gradient L (1/s) as fix move on all automata, about the block's centre
-void affine(Sim &sim, int dim, const double L[3][3])
-{
-  const char *c[3] = {"x", "y", "z"};
-  double cen[3] = {0.0, 0.0, 0.0};
-  for (int k = 0; k < dim; k++)
-    cen[k] = 0.5 *
-        (sim.eval(std::string("bound(all,") + c[k] + "min)") +
-         sim.eval(std::string("bound(all,") + c[k] + "max)"));
-  sim.cmd("fix x0 all store/state 0 x y z");
-  for (int k = 0; k < 3; k++) {
-    std::string v = "0.0";
-    for (int j = 0; j < dim; j++)
-      if (L[k][j] != 0.0)
-        v += "+" + num(L[k][j]) + "*(f_x0[" + std::to_string(j + 1) + "]-" + num(cen[j]) + ")";
-    sim.cmd(std::string("variable v") + c[k] + " atom " + v + "\nvariable d" + c[k] +
-            " atom time*v_v" + c[k]);
-  }
-  sim.cmd(std::string("fix mv all move variable v_dx v_dy ") + (dim == 2 ? "NULL" : "v_dz") +
-          " v_vx v_vy " + (dim == 2 ? "NULL" : "v_vz"));
-}
-
 // Stored energy of a uniformly strained block against the continuum: G e:e + lambda theta^2 / 2
 // per volume for the applied small strain (plane strain in 2D: eps_zz = 0), on the interior
 // automata (per-atom energy, compute pe/atom: half of each pair and the automaton's own part)
@@ -61,7 +39,7 @@ double interior_energy_error(int dim, const double eps[3][3])
   double L[3][3];
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) L[i][j] = eps[i][j] / T;
-  affine(sim, dim, L);
+  affine_motion(sim, dim, L);
   const char *c[3] = {"x", "y", "z"};
   std::string in = "region rin block ";
   for (int k = 0; k < 3; k++)
