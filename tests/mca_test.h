@@ -153,19 +153,35 @@ inline std::string fcc_block_3d(int nx, int ny, int nz, double d,
       std::to_string(d) + "\n";
 }
 
-// Quasi-static uniaxial loading rig for a block made by hex_block_2d or fcc_block_3d (after
-// pair_style/pair_coeff): the bottom layer is held along the load axis (y in 2D, z in 3D),
-// the top layer moves at a set speed, the lateral faces are free, the interior is damped
-// lightly (fix viscous). strain(): engineering strain between interior lattice rows at
-// row_frac and 1 - row_frac of the height; group "core": the central automata (+-0.2 of width and height).
+// A 2D square block of nx x ny automata, nearest distance d (m).
+inline std::string square_block_2d(int nx, int ny, double d, const std::string &boundary = "s s p")
+{
+  return "units si\ndimension 2\nboundary " + boundary +
+      "\natom_style sphere\natom_modify map array\ncomm_modify vel yes\nlattice sq " +
+      std::to_string(d) + "\nregion box block 0 " + std::to_string(nx) + " 0 " +
+      std::to_string(ny) +
+      " -0.5 0.5\ncreate_box 2 box\ncreate_atoms 1 box\nreset_atoms id sort yes\nset type 1 "
+      "diameter " +
+      std::to_string(d) + "\n";
+}
+
+// Quasi-static uniaxial loading rig for a block made by the block helpers above (after
+// pair_style/pair_coeff; cubic: the square block): the bottom layer is held along the load
+// axis (y in 2D, z in 3D), the top layer moves at a set speed, the lateral faces are free,
+// the interior is damped lightly (fix viscous). strain(): engineering strain between interior
+// lattice rows at row_frac and 1 - row_frac of the height; group "core": the central automata
+// (+-0.2 of width and height).
 class UniaxialRig {
  public:
-  UniaxialRig(Sim &sim, double d, double dt, double gamma, double row_frac = 0.25) :
-      sim(sim), dt(dt)
+  UniaxialRig(Sim &sim, double d, double dt, double gamma, double row_frac = 0.25,
+              bool cubic = false) :
+      sim(sim),
+      dt(dt)
   {
     dim = (lammps_extract_setting(sim.lmp, "dimension") == 3) ? 3 : 2;
     axis = (dim == 2) ? "y" : "z";
-    const double spacing = (dim == 2) ? d * std::sqrt(3.0) / 2.0 : d / std::sqrt(2.0);
+    // the lattice planes normal to the load axis: d apart on the square and sc packings
+    const double spacing = cubic ? d : (dim == 2) ? d * std::sqrt(3.0) / 2.0 : d / std::sqrt(2.0);
     zlo = sim.eval("bound(all," + axis + "min)");
     zhi = sim.eval("bound(all," + axis + "max)");
     const double c0 = sim.eval("bound(all,xmin)"), c1 = sim.eval("bound(all,xmax)");

@@ -382,24 +382,26 @@ TEST(Restart, older_pair_format_is_a_clear_error)
     sim.cmd(good_block + pair + run_deck + "\nwrite_restart " + file);
   }
   EXPECT_EQ(deck_error("read_restart " + file + "\n" + run_deck), "");
-  // the pair section: the style name "mca" with its terminating zero, then the format (-3)
+  // the pair section: the style name "mca" with its terminating zero, then the format (-4)
   std::string bytes;
   {
     std::ifstream in(file, std::ios::binary);
     bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   }
-  int format = -3;
+  int format = -4;
   const std::string key = std::string("mca", 4) + std::string(reinterpret_cast<char *>(&format), 4);
   const size_t at = bytes.find(key);
-  ASSERT_NE(at, std::string::npos) << "no pair mca section of format 3 in " << file;
+  ASSERT_NE(at, std::string::npos) << "no pair mca section of format 4 in " << file;
   ASSERT_EQ(bytes.find(key, at + 1), std::string::npos);
-  // format 2 (records without the volumetric shares)
-  format = -2;
-  bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
-  std::ofstream(file, std::ios::binary) << bytes;
-  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 2", "reads format 3 only");
+  // format 3 (the tallies in the state store) and format 2 (an accumulated volumetric strain)
+  for (format = -3; format >= -2; format++) {
+    bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
+    std::ofstream(file, std::ios::binary) << bytes;
+    const std::string which = "restart format " + std::to_string(-format);
+    EXPECT_ERROR("read_restart " + file, "Pair style mca", which.c_str(), "reads format 4 only");
+  }
   format = 0;    // as format 1 began: the packing (AUTO)
   bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
   std::ofstream(file, std::ios::binary) << bytes;
-  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 1", "reads format 3 only");
+  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 1", "reads format 4 only");
 }

@@ -1,5 +1,5 @@
 // fix mca/plasticity (doc/Howto_mca.rst, "Plasticity (8)", V4): response curves, uniaxial curves of
-// a 2D hexagonal and a 3D fcc block against a J2 material point, unloading slope, plastic
+// a 2D hexagonal and square and a 3D fcc block against a J2 material point, unloading slope, plastic
 // work, hydrostatic compression, a two-material bar, energy balance.
 #include "mca_plastic.h"
 #include "mca_test.h"
@@ -148,11 +148,14 @@ std::vector<Sample> run_path(const std::string &lattice, const std::string &mat,
   // restrain the lateral contraction only near the ends, not in the core
   if (lattice == "hex")
     sim.cmd(hex_block_2d(12, 49, d));
+  else if (lattice == "square")
+    sim.cmd(square_block_2d(12, 42, d));
   else
     sim.cmd(fcc_block_3d(4, 4, 10, d));
   sim.cmd("neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + plastic_file() + " " + mat +
           " " + mat + "\nfix plast all mca/plasticity");
-  UniaxialRig rig(sim, d, 2.0e-8, 0.08, 0.3);    // strain over the core's height
+  // strain over the core's height
+  UniaxialRig rig(sim, d, 2.0e-8, 0.08, 0.3, lattice == "square");
   const std::string col = (rig.dim == 2) ? "syy" : "szz";
   sim.cmd("compute s all mca/atom " + col +
           " seq epl wpl sxx szz\ncompute sc core reduce ave "
@@ -180,7 +183,7 @@ std::vector<Sample> run_path(const std::string &lattice, const std::string &mat,
 // so the checks stay at strains where they are well below the 3% tolerance.
 void check_curve(const std::string &lattice, const std::string &mat, double sign)
 {
-  const int dim = (lattice == "hex") ? 2 : 3;
+  const int dim = (lattice == "hex" || lattice == "square") ? 2 : 3;
   const int nsamp = 24;
   const auto path = run_path(lattice, mat, {sign * 0.006, sign * 0.0045}, 20.0, nsamp);
   // the J2 material point along the measured axial strain path
@@ -295,6 +298,10 @@ TEST(Plasticity, V4_hex_table_compression)
 TEST(Plasticity, V4_fcc_bilinear_compression)
 {
   check_curve("fcc", "BILIN", -1);
+}
+TEST(Plasticity, V4_square_bilinear_compression)
+{
+  check_curve("square", "BILIN", -1);
 }
 TEST(Plasticity, V4_fcc_table_tension)
 {

@@ -119,13 +119,10 @@ double ComputeMCAAtom::value(int i, int column) const
     case MATERIAL:
       return pair->material_of_type(atom->type[i]);
     case WPLAS:
-      return si[S_WPLAS];
     case WFRIC:
-      return si[S_WFRIC];
     case WFRAC:
-      return si[S_WFRAC];
     case WVISC:
-      return si[S_WVISC];
+      return pair->dissipation()[i][W_PLAS + (column - WPLAS)];
     default:
       return 0.0;
   }

@@ -50,16 +50,13 @@ void ComputeMCAEnergy::compute_vector()
                "steps or with a fix that requests energy)",
                update->ntimestep);
   double mine[6] = {pair->eng_vdwl, 0.0, 0.0, 0.0, 0.0, 0.0};
-  double **s = pair->store();
+  double **w = pair->dissipation();
   const int *mask = atom->mask;
-  if (s)
+  if (w)
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(mask[i] & groupbit)) continue;
       const double v = pair->cell_volume(i);
-      mine[1] += v * s[i][S_WPLAS];
-      mine[2] += v * s[i][S_WFRIC];
-      mine[3] += v * s[i][S_WFRAC];
-      mine[4] += v * s[i][S_WVISC];
+      for (int c = 0; c < NDISSIPATION; c++) mine[1 + c] += v * w[i][c];
     }
   mine[5] = mine[1] + mine[2] + mine[3] + mine[4];
   MPI_Allreduce(mine, values, 6, MPI_DOUBLE, MPI_SUM, world);

@@ -35,9 +35,9 @@ namespace MCA_NS {
     return H_TAUL + 2 * ntangential<D>();
   }
 
-  // Per-automaton store (fix STORE/ATOM: migrates and restarts with the automata); 20 values:
-  // the first cache line holds what every step writes, then the plastic state, the fixed
-  // initial area, the counts made on demand and the dissipation tallies.
+  // Per-automaton store (fix STORE/ATOM: migrates and restarts with the automata); 16 values,
+  // two cache lines: the first holds what every step writes, the second the plastic state,
+  // the fixed initial area and the counts made on demand.
   enum Store {
     S_SIGMA = 0,    // 6: average stress tensor xx yy zz xy xz yz (Pa); 2D: zz from the in-plane
                     // stress and S_ZZPL
@@ -51,16 +51,19 @@ namespace MCA_NS {
     S_NCONTACT,     // contact (unlinked) pairs
     S_AREA,         // linked area now (m^2)
     S_PAIRAREA,     // area of all pairs now, linked and contact (m^2)
-    S_WPLAS,        // spring energy the plastic correction removed from its pairs (J/m^3)
-    S_WFRIC,        // Coulomb slip work of its contact parts (J/m^3, half of each pair's)
-    S_WFRAC,        // energy released by its links' debonding less that taken by bonding (J/m^3)
-    S_WVISC,        // viscous (eta) traction work of its contact parts (J/m^3)
     NSTORE
   };
 
-  // the per-step dissipation sums of pair mca (J, both automata's shares): the order of the
-  // store's S_WPLAS, S_WFRIC, S_WFRAC, S_WVISC
-  enum Dissipation { W_PLAS = 0, W_FRIC, W_FRAC, W_VISC, NDISSIPATION };
+  // Per-automaton dissipation tallies (J/m^3; a fix STORE/ATOM of their own, touched only
+  // when an automaton dissipates, so the store above keeps its two cache lines), and the
+  // columns of pair mca's per-step sums of them (J)
+  enum Dissipation {
+    W_PLAS = 0,    // spring energy the plastic correction removed from its pairs
+    W_FRIC,        // Coulomb slip work of its contact parts (half of each pair's)
+    W_FRAC,        // energy released by its links' debonding less that taken by bonding
+    W_VISC,        // viscous (eta) traction work of its contact parts
+    NDISSIPATION
+  };
 
 }    // namespace MCA_NS
 }    // namespace LAMMPS_NS

@@ -47,7 +47,8 @@ const char *const cite_mca =
     "}\n\n";
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
 const char *const STORE_ID = "MCA_ATOM";
-constexpr int RESTART_FORMAT = 3;    // write_restart
+const char *const TALLY_ID = "MCA_DISSIPATION";
+constexpr int RESTART_FORMAT = 4;    // write_restart
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -94,7 +95,7 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   nhot = 0;
 
   fix_history = nullptr;
-  fix_store = nullptr;
+  fix_store = fix_tally = nullptr;
   // reserve the history fix's place in the fix list now (as pair granular does)
   fix_dummy =
       dynamic_cast<FixDummy *>(modify->add_fix(std::string(HISTORY_ID) + "_DUMMY all DUMMY"));
@@ -109,6 +110,7 @@ PairMCA::~PairMCA()
     modify->delete_fix(std::string(HISTORY_ID) + "_DUMMY");
   if (modify->get_fix_by_id(HISTORY_ID)) modify->delete_fix(HISTORY_ID);
   if (modify->get_fix_by_id(STORE_ID)) modify->delete_fix(STORE_ID);
+  if (modify->get_fix_by_id(TALLY_ID)) modify->delete_fix(TALLY_ID);
 
   if (allocated) {
     memory->destroy(setflag);
@@ -338,6 +340,8 @@ void PairMCA::init_style()
   if (!fix_store) {
     fix_store = dynamic_cast<FixStoreAtom *>(
         modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", STORE_ID, (int) NSTORE)));
+    fix_tally = dynamic_cast<FixStoreAtom *>(
+        modify->add_fix(fmt::format("{} all STORE/ATOM {} 0 0 1", TALLY_ID, (int) NDISSIPATION)));
   }
   neighbor->add_request(this, NeighConst::REQ_HISTORY);
   strain_wanted = 0;    // set again by the computes and fixes that use eps_eq (their init)
@@ -443,6 +447,11 @@ double PairMCA::cell_cover(int i) const
 double **PairMCA::store() const
 {
   return fix_store ? fix_store->astore : nullptr;
+}
+
+double **PairMCA::dissipation() const
+{
+  return fix_tally ? fix_tally->astore : nullptr;
 }
 
 /* ----------------------------------------------------------------------
@@ -629,9 +638,10 @@ void PairMCA::non_finite(int i)
 /* ----------------------------------------------------------------------
    restart: the format, settings, the materials (as material-file text, exact to 17
    digits), the type map. Per-pair history and per-automaton state are in the fixes.
-   Format 3 (written as -3, where format 1 began with the packing, >= 0): history records of
-   8 (2D) / 12 (3D) values with the pairs' volumetric shares, and the store's dissipation
-   tallies (format 2 had neither; format 1 had an orientation mark).
+   Format 4 (written as -4, where format 1 began with the packing, >= 0): history records of
+   6 (2D) / 10 (3D) values; the automata's state in two stores, the state (16 values) and
+   the dissipation tallies (4). Format 3 kept the tallies in the state store, format 2 had no
+   tallies and an accumulated volumetric strain, format 1 an orientation mark.
 ------------------------------------------------------------------------- */
 
 void PairMCA::write_restart(FILE *fp)
@@ -663,7 +673,7 @@ void PairMCA::read_restart(FILE *fp)
     error->all(
         FLERR,
         "Pair style mca: the restart file has pair mca restart format {} (this version "
-        "reads format {} only: its history records carry the pairs' volumetric shares); start from "
+        "reads format {} only: the dissipation tallies have a store of their own); start from "
         "the data file, or continue with the version that wrote the restart",
         format >= 0 ? 1 : -format, RESTART_FORMAT);
   int ip[3] = {0, 0, 0};

@@ -69,6 +69,8 @@ class PairMCA : public Pair {
 
   // access for the MCA fixes and computes
   double **store() const;
+  // the dissipation tallies (J/m^3, columns MCA_NS::Dissipation)
+  double **dissipation() const;
   double cell_volume(int i) const;
   // covering radius of automaton i's cell (m): every point of a perfect packing lies
   // within it of some automaton's centre (compute mca/porosity)
@@ -136,7 +138,7 @@ class PairMCA : public Pair {
 
   class FixNeighHistory *fix_history;
   class FixDummy *fix_dummy;
-  class FixStoreAtom *fix_store;
+  class FixStoreAtom *fix_store, *fix_tally;
 
   // per-atom scratch (owned + ghost), grown with atom->nmax
   int nmax;
@@ -380,6 +382,7 @@ class PairMCA : public Pair {
   template <int D> void energy_pass();
   template <int D> void add_ligament_share(const PairArrays &A, const ActivePair<D> &p) const;
   double ligament_fraction(int i) const;
+  double ligament_mean(int i, double mean) const;
   template <int D> double pair_energy_now(const ActivePair<D> &p, const double *mean) const;
   template <int D>
   void set_link_tallied(const PairArrays &A, const ActivePair<D> &p, double k1,

@@ -110,7 +110,8 @@ template <int D> void PairMCA::prepare_increments(bool staged)
 }
 
 /* ----------------------------------------------------------------------
-   the increments (5)-(6) of this step's records from the pairs' motion (motion_pass). A
+   the increments (5)-(6) of this step's records from the pairs' motion (motion_pass), and
+   in the staged step the faces' shares of the ligament fractions (add_ligament_share). A
    loop of its own: a pair's chain of dependent operations is long, and short loop bodies
    let the processor overlap more pairs (bench/README.md).
 ------------------------------------------------------------------------- */
@@ -128,6 +129,7 @@ MCA_HOT_LOOP void PairMCA::increment_loop(const PairArrays &A, bool staged, size
       if (klink > 0.0 && klink < 1.0 && bond) partial[npartial++] = static_cast<int>(k);
     }
     update_record<D>(A, p, tvs[k], D == 3 ? tw[k] : 0.0);
+    if (staged) add_ligament_share<D>(A, p);
   }
 }
 
@@ -159,7 +161,6 @@ MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool strain, bool dis
     }
     if (strain) add_strain<D>(A, p, n, tvs[k], qa, qb);
     apply_pair_force<D, TENSOR>(A, p, n, F, qa, qb);
-    if (TENSOR) add_ligament_share<D>(A, p);
     // virial: force on a, x_a - x_b
     if (evflag)
       ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.r * p.n[0],
@@ -204,12 +205,15 @@ MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, boo
     reverse(
         CommStage().add_if(strain_wanted && !staged, flat(de), 6).add(flat(wdis), NDISSIPATION));
   const Rows<NSTORE> s(fix_store->astore);
+  const Rows<NDISSIPATION> tally(fix_tally->astore);
   const Rows<3> x(atom->x), f(atom->f), torque(atom->torque);
   const int nlocal = atom->nlocal;
   const int twod = (domain->dimension == 2);
   for (int i = 0; i < nlocal; i++) {
     if (!finite_state(dtheta[i], x[i], f[i], torque[i])) non_finite(i);
-    for (int c = 0; c < NDISSIPATION; c++) s[i][S_WPLAS + c] += wdis[i][c] * invvol[i];
+    const double *w = wdis[i];
+    if (w[W_PLAS] != 0.0 || w[W_FRIC] != 0.0 || w[W_FRAC] != 0.0 || w[W_VISC] != 0.0)
+      for (int c = 0; c < NDISSIPATION; c++) tally[i][c] += w[c] * invvol[i];
     // (the staged step with fix mca/bond has it in depsv)
     if (strain_wanted && update_state)
       s[i][S_EPSEQ] += (staged && bond) ? depsv[i] : strain_increment(de[i], invvol[i], twod);

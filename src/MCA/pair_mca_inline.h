@@ -129,6 +129,15 @@ inline double PairMCA::ligament_fraction(int i) const
   return phi > 0.0 ? phi : 0.0;
 }
 
+// the mean stress the load-carrying faces of automaton i see, sigma_m / phi (0 with no face
+// left); most automata have every face intact, and x / 1 is x
+inline double PairMCA::ligament_mean(int i, double mean) const
+{
+  if (lig[i] == 0.0) return mean;
+  const double phi = ligament_fraction(i);
+  return phi > 0.0 ? mean / phi : 0.0;
+}
+
 /* ----------------------------------------------------------------------
    stored elastic energy of one pair now (ElasticLaw::pair_energy), mean: the automata's mean
    stresses
@@ -178,10 +187,13 @@ inline double PairMCA::modification_work(const PairArrays &A, const ActivePair<D
     const double t1 = h[H_KLINK] * h[H_TAUL + d] + (1.0 - h[H_KLINK]) * h[h_tauc<D>() + d];
     w += (t0 - t1) * dl[d];
   }
-  const double r0 = A.radius[p.a] + A.radius[p.b];
-  ActivePair<D> p0 = p;
-  p0.h = const_cast<double *>(h0);
-  return pair_energy_now<D>(p0, mean) - pair_energy_now<D>(p, mean) - 0.5 * A.face * r0 * r0 * w;
+  const int ta = A.type[p.a], tb = A.type[p.b];
+  const double ra = A.radius[p.a], rb = A.radius[p.b];
+  const PairLaw law = A.elastic->law(ta, tb, ra, rb);
+  const double S0 = A.face * (ra + rb) * (ra + rb);
+  const double ma = mean[p.a], mb = mean[p.b];
+  return A.elastic->pair_energy<D>(h0, law, S0, ta, tb, ma, mb) -
+      A.elastic->pair_energy<D>(h, law, S0, ta, tb, ma, mb) - 0.5 * S0 * w;
 }
 
 namespace MCA_NS {

@@ -109,10 +109,7 @@ template <int D> void PairMCA::energy_pass()
   double **s = fix_store->astore;
   const int *type = atom->type;
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
-  for (int i = 0; i < nlocal; i++) {
-    const double phi = ligament_fraction(i);
-    emean[i] = phi > 0.0 ? tensor_mean(&s[i][S_SIGMA]) / phi : 0.0;
-  }
+  for (int i = 0; i < nlocal; i++) emean[i] = ligament_mean(i, tensor_mean(&s[i][S_SIGMA]));
   forward(CommStage().add(emean, 1));
   const PairStreams<D> ap = pairs<D>();
   for (size_t k = 0; k < nactive; k++) {

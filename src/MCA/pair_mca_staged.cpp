@@ -134,8 +134,7 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
           ? plastic->radial_return(type[i], mask[i] & plastic_groupbit, ti, si, tseq[i])
           : 1.0;
       smean[i] = tensor_mean(ti);    // the return keeps the mean
-      const double phi = ligament_fraction(i);
-      lmean[i] = phi > 0.0 ? smean[i] / phi : 0.0;
+      lmean[i] = ligament_mean(i, smean[i]);
       if (twod) s[i][S_ZZPL] = ti[2] - elastic.sigma_zz(type[i], ti[0], ti[1], 0.0);
       if (bond) dwv[i] = si[S_DW];
       mark_hot(i);

@@ -1,5 +1,6 @@
 // libFuzzer harness for the argument parsers of the MCA styles: pair_style mca, pair_coeff,
-// fix mca/plasticity, fix mca/bond, fix rigid-tool, compute mca/atom, compute mca/porosity.
+// fix mca/plasticity, fix mca/bond, fix rigid-tool, compute mca/atom, compute mca/porosity,
+// compute mca/energy.
 //
 // An input is one command line: its first byte picks the command, the rest (to the first
 // newline) are its arguments. The command runs on a small 2D system (two plates and a tool,
@@ -15,6 +16,7 @@
 #include "atom.h"
 #include "compute.h"
 #include "compute_mca_atom.h"
+#include "compute_mca_energy.h"
 #include "compute_mca_porosity.h"
 #include "exceptions.h"
 #include "fix.h"
@@ -66,6 +68,7 @@ static void register_styles()
   (*lmp->modify->fix_map)["rigid-tool"] = &fix_creator<FixRigidTool>;
   (*lmp->modify->compute_map)["mca/atom"] = &compute_creator<ComputeMCAAtom>;
   (*lmp->modify->compute_map)["mca/porosity"] = &compute_creator<ComputeMCAPorosity>;
+  (*lmp->modify->compute_map)["mca/energy"] = &compute_creator<ComputeMCAEnergy>;
 }
 
 extern "C" int LLVMFuzzerInitialize(int *argc, char ***argv)
@@ -136,7 +139,7 @@ static void run_input(const uint8_t *data, size_t size)
     if (c == '$' || c == '&' || c == '#' || c == '"' || c == '\'' || c == '\0') continue;
     args += c;
   }
-  const int which = data[0] % 7;
+  const int which = data[0] % 8;
   try {
     make_system();
     lmp->input->one(which == 0 ? std::string("pair_style mca ") + args : pair_default);
@@ -146,6 +149,7 @@ static void run_input(const uint8_t *data, size_t size)
     if (which == 4) lmp->input->one("fix t tool rigid-tool " + args);
     if (which == 5) lmp->input->one("compute c all mca/atom " + args);
     if (which == 6) lmp->input->one("compute c plates mca/porosity " + args);
+    if (which == 7) lmp->input->one("compute c plates mca/energy " + args);
     lmp->input->one("fix nve all nve/sphere");
     lmp->input->one("run 0 post no");
   } catch (LAMMPSException &) {
@@ -173,6 +177,10 @@ static void run_input(const uint8_t *data, size_t size)
       Compute *c = lmp->modify->get_compute_by_id("c");
       c->compute_vector();
       require(c->vector[0] >= 0.0 && c->vector[0] <= 1.0);
+      for (int k = 0; k < c->size_vector; k++) require(std::isfinite(c->vector[k]));
+    } else if (which == 7) {
+      Compute *c = lmp->modify->get_compute_by_id("c");
+      c->compute_vector();
       for (int k = 0; k < c->size_vector; k++) require(std::isfinite(c->vector[k]));
     }
   } catch (LAMMPSException &) {
