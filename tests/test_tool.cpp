@@ -400,7 +400,12 @@ TEST(BadInput, rigid_tool_and_porosity)
       {half +
            "compute p all mca/porosity region far resolution 1e-12\nthermo_style custom step "
            "c_p[1]\nrun 0",
-       "sample points in region far (valid: at most 1e+09"},
+       "sample points in region far (valid: at most 1e+07"},
+      // and fine grids within the old limit of 1e9 points took tens of seconds per evaluation
+      {half +
+           "compute p all mca/porosity region far resolution 5e-7\nthermo_style custom step "
+           "c_p[1]\nrun 0",
+       "gives 1.6e+07 sample points in region far (valid: at most 1e+07"},
       {half + "compute p all mca/porosity region far size 1", "unknown keyword size"},
       {half + "compute p all mca/porosity", "usage"},
       {half +

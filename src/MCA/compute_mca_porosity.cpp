@@ -30,7 +30,9 @@ using namespace LAMMPS_NS;
 using namespace MCA_NS;
 
 static constexpr double BIG = 1.0e300;
-static constexpr double MAX_POINTS = 1.0e9;    // sample points of one evaluation
+// sample points of one evaluation: every evaluation visits each of them; 1e7 cover a 3D weld
+// zone at 1/5 of a 0.25 mm automaton, and a finer grid is a typo more often than a need
+static constexpr double MAX_POINTS = 1.0e7;
 
 /* ---------------------------------------------------------------------- */
 
