@@ -180,7 +180,7 @@ class UniaxialRig {
   {
     dim = (lammps_extract_setting(sim.lmp, "dimension") == 3) ? 3 : 2;
     axis = (dim == 2) ? "y" : "z";
-    // the lattice planes normal to the load axis: d apart on the square and sc packings
+    // the lattice planes normal to the load axis: d apart on the square packing
     const double spacing = cubic ? d : (dim == 2) ? d * std::sqrt(3.0) / 2.0 : d / std::sqrt(2.0);
     zlo = sim.eval("bound(all," + axis + "min)");
     zhi = sim.eval("bound(all," + axis + "max)");

@@ -40,12 +40,7 @@ Moduli uniaxial(const std::string &lattice, double nu, MPI_Comm comm = MPI_COMM_
   else if (lattice == "fcc")
     sim.cmd(fcc_block_3d(6, 6, 8, d));
   else if (lattice == "square")
-    sim.cmd("units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
-            "comm_modify vel yes\nlattice sq " +
-            num(d) +
-            "\nregion box block 0 32 0 32 -0.5 0.5\n"
-            "create_box 2 box\ncreate_atoms 1 box\nset type 1 diameter " +
-            num(d));
+    sim.cmd(square_block_2d(32, 32, d));
   else
     sim.cmd("units si\ndimension 3\nboundary s s s\natom_style sphere\natom_modify map array\n"
             "comm_modify vel yes\nneighbor 0.0001 bin\nlattice sc " +

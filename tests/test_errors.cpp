@@ -394,7 +394,7 @@ TEST(Restart, older_pair_format_is_a_clear_error)
   ASSERT_NE(at, std::string::npos) << "no pair mca section of format 4 in " << file;
   ASSERT_EQ(bytes.find(key, at + 1), std::string::npos);
   // format 3 (the tallies in the state store) and format 2 (an accumulated volumetric strain)
-  for (format = -3; format >= -2; format++) {
+  for (format = -3; format <= -2; format++) {
     bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
     std::ofstream(file, std::ios::binary) << bytes;
     const std::string which = "restart format " + std::to_string(-format);

@@ -173,14 +173,10 @@ static void run_input(const uint8_t *data, size_t size)
         else
           for (int k = 0; k < c->size_peratom_cols; k++)
             require(std::isfinite(c->array_atom[i][k]));
-    } else if (which == 6) {
+    } else if (which == 6 || which == 7) {
       Compute *c = lmp->modify->get_compute_by_id("c");
       c->compute_vector();
-      require(c->vector[0] >= 0.0 && c->vector[0] <= 1.0);
-      for (int k = 0; k < c->size_vector; k++) require(std::isfinite(c->vector[k]));
-    } else if (which == 7) {
-      Compute *c = lmp->modify->get_compute_by_id("c");
-      c->compute_vector();
+      if (which == 6) require(c->vector[0] >= 0.0 && c->vector[0] <= 1.0);    // a fraction
       for (int k = 0; k < c->size_vector; k++) require(std::isfinite(c->vector[k]));
     }
   } catch (LAMMPSException &) {
