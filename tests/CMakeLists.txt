@@ -22,6 +22,7 @@ mca_test_executable(test_parallel test_parallel.cpp)
 mca_test_executable(test_force_styles test_force_styles.cpp)
 mca_test_executable(test_reliability test_reliability.cpp)
 mca_test_executable(test_energy test_energy.cpp)
+mca_test_executable(test_thermal test_thermal.cpp)
 
 find_program(MPIEXEC_EXE NAMES mpiexec mpirun REQUIRED)
 set(MPI_RUN ${MPIEXEC_EXE} --oversubscribe --allow-run-as-root)
@@ -32,6 +33,7 @@ set(MCA_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 add_test(NAME mca_unit COMMAND test_mca)
 add_test(NAME mca_tool COMMAND test_tool)
 add_test(NAME mca_energy COMMAND test_energy)
+add_test(NAME mca_thermal COMMAND test_thermal)
 add_test(NAME mca_restart COMMAND test_reliability --gtest_filter=Restart.*)
 if(NOT MCA_SANITIZE)
   # memory growth is not measurable under ASan: its quarantine keeps every freed block (the

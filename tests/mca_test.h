@@ -165,6 +165,34 @@ inline std::string square_block_2d(int nx, int ny, double d, const std::string &
       std::to_string(d) + "\n";
 }
 
+// Coulomb slip rig (square packing, d): a row (type 2, group top) pressed with the pressure p
+// on an unlinked block (group block, its bottom row bot held) and slid at 0.01 m/s, 10,000
+// steps pressed, then 10,000 sliding; file, mat: the material of both types; heat: commands
+// for the temperature property (before the box) and the thermal fix (before the runs).
+// Measure over further runs: xcm(top,x) - xcm(block,x) is the slip, N = p d^2 count(top).
+inline std::string slip_rig(double d, double p, const std::string &file, const std::string &mat,
+                            const std::string &prop = "", const std::string &heat = "")
+{
+  const int nx = 20, ny = 4;
+  return "units si\ndimension 2\nboundary p s p\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\n" +
+      prop + "lattice sq " + num(d) + "\nregion box block 0 " + std::to_string(nx) + " -0.5 " +
+      num(ny - 0.5) + " -0.5 0.5\ncreate_box 2 box\ncreate_atoms 1 box\nset type 1 diameter " +
+      num(d) + "\nregion rtop block INF INF " + num((ny - 1.5) * d) +
+      " INF INF INF units box\nregion rbot block INF INF INF " + num(0.5 * d) +
+      " INF INF units box\ngroup top region rtop\ngroup bot region rbot\nset group top type "
+      "2\ngroup block subtract all top\ngroup mob subtract block bot\n"
+      "pair_style mca packing square\npair_coeff * * " +
+      file + " " + mat + " " + mat +
+      "\ntimestep 1.0e-8\nfix 1 mob nve/sphere\nfix 1t top nve\nfix 2 all "
+      "enforce2d\nfix 5 mob viscous 0.1\nfix 5t top viscous 0.1\nfix 6 bot setforce 0 0 0\n"
+      "fix 7 top aveforce NULL " +
+      num(-p * d * d) + " NULL\n" + heat +
+      "compute en all mca/energy\nthermo_style custom step pe c_en[3]\nrun 10000\n"
+      "velocity top set 0.01 NULL NULL units box\nfix 8 top setforce 0.0 NULL NULL\n"
+      "run 10000";
+}
+
 // Quasi-static uniaxial loading rig for a block made by the block helpers above (after
 // pair_style/pair_coeff; cubic: the square block): the bottom layer is held along the load
 // axis (y in 2D, z in 3D), the top layer moves at a set speed, the lateral faces are free,

@@ -120,26 +120,9 @@ TEST(StoredEnergy, released_contact_and_dropped_link_leave_nothing)
 TEST(Dissipation, coulomb_slip_work_is_mu_N_x)
 {
   const double mu = 0.3, p = 1.0e7;
-  const int nx = 20, ny = 4;
   Sim sim(MPI_COMM_SELF);
   const double fy = -p * D * D;
-  sim.cmd("units si\ndimension 2\nboundary p s p\natom_style sphere\natom_modify map array\n"
-          "comm_modify vel yes\nlattice sq " +
-          num(D) + "\nregion box block 0 " + std::to_string(nx) + " -0.5 " + num(ny - 0.5) +
-          " -0.5 0.5\ncreate_box 2 box\ncreate_atoms 1 box\nset type 1 diameter " + num(D) +
-          "\nregion rtop block INF INF " + num((ny - 1.5) * D) +
-          " INF INF INF units box\nregion rbot block INF INF INF " + num(0.5 * D) +
-          " INF INF units box\ngroup top region rtop\ngroup bot region rbot\nset group top type "
-          "2\ngroup block subtract all top\ngroup mob subtract block bot\n"
-          "pair_style mca packing square\npair_coeff * * " +
-          elastic_file() +
-          " NU33 NU33\ntimestep 1.0e-8\nfix 1 mob nve/sphere\nfix 1t top nve\nfix 2 all "
-          "enforce2d\nfix 5 mob viscous 0.1\nfix 5t top viscous 0.1\nfix 6 bot setforce 0 0 0\n"
-          "fix 7 top aveforce NULL " +
-          num(fy) +
-          " NULL\ncompute en all mca/energy\nthermo_style custom step pe c_en[3]\nrun 10000\n"
-          "velocity top set 0.01 NULL NULL units box\nfix 8 top setforce 0.0 NULL NULL\n"
-          "run 10000");
+  sim.cmd(slip_rig(D, p, elastic_file(), "NU33"));
   const double w0 = sim.eval("c_en[3]"), x0 = sim.eval("xcm(top,x)");
   const double b0 = sim.eval("xcm(block,x)");
   sim.cmd("run 20000");

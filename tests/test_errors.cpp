@@ -300,6 +300,76 @@ TEST(BadInput, fix_mca_bond)
   }
 }
 
+// fix mca/thermal: the fix without the pair or the temperature property, its arguments, a
+// material of the group without heat keys, a time step beyond the conduction limit
+TEST(BadInput, fix_mca_thermal)
+{
+  const std::string thermal = repo_dir() + "/tests/data/thermal.mca";
+  const std::string prop = "fix tp all property/atom temperature heatflow ghost yes\n";
+  const std::string pair = "pair_style mca\npair_coeff * * " + thermal + " AL AL\n";
+  EXPECT_ERROR(good_block + prop +
+                   "pair_style zero 0.001\npair_coeff * *\nfix t all mca/thermal\n" + run_deck,
+               "Fix mca/thermal requires pair_style mca");
+  EXPECT_ERROR(good_block + pair + "fix t all mca/thermal\n" + run_deck,
+               "Fix mca/thermal requires the per-atom temperature property",
+               "fix ID all property/atom temperature");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal T0 -5\n",
+               "Fix mca/thermal: T0 (K) -5 out of range (valid: > 0)");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal boundary all -1 300\n",
+               "boundary h (W/m^2/K) -1 out of range (valid: >= 0)");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal boundary none 10 300\n",
+               "Fix mca/thermal: boundary group none does not exist");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal boundary all 10\n",
+               "Fix mca/thermal: keyword boundary needs 3 values");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal fixed all 0\n",
+               "fixed T (K) 0 out of range (valid: > 0)");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal plastic maybe\n",
+               "Fix mca/thermal: plastic maybe unknown (valid: yes no)");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal radiation yes\n",
+               "Fix mca/thermal: unknown keyword radiation",
+               "valid: T0 boundary fixed plastic friction fracture viscous");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal\nfix u all mca/thermal\n" +
+                   run_deck,
+               "Fix mca/thermal: only one such fix");
+  EXPECT_ERROR(good_block + prop + pair +
+                   "fix t all mca/thermal\nfix h all heat/flow constant "
+                   "900\n" +
+                   run_deck,
+               "Fix mca/thermal and fix heat/flow would both integrate the temperature");
+  EXPECT_ERROR(good_block + prop + "pair_style mca\npair_coeff * * " + thermal +
+                   " AL COLD\nset type 2 type 2\nset group all type/fraction 2 0.5 1\n"
+                   "fix t all mca/thermal\n" +
+                   run_deck,
+               "Fix mca/thermal: material COLD (atom type 2) in group all has no conductivity");
+  // with mass scaling the mechanical step can be far beyond the conduction limit
+  EXPECT_ERROR(good_block + prop + "pair_style mca mass_scale 1e12\npair_coeff * * " + thermal +
+                   " AL AL\nfix t all mca/thermal\nfix 2 all enforce2d\ntimestep 0.1\nrun 0",
+               "Fix mca/thermal: time step 0.1 s exceeds the conduction limit",
+               "reduce the time step, the conductivity or the contact_conductance");
+}
+
+// automata at or above T_melt: a warning that the model is solid-state (once), and their count
+TEST(BadInput, fix_mca_thermal_melting_warning)
+{
+  const std::string log = std::string(MCA_BINARY_DIR) + "/melting_warning.log";
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd("log " + log + "\n" + good_block +
+          "fix tp all property/atom temperature heatflow ghost yes\npair_style mca\n"
+          "pair_coeff * * " +
+          repo_dir() +
+          "/tests/data/thermal.mca ALJC ALJC\nregion half block INF 0.003 INF INF INF INF units "
+          "box\nset region half temperature 800\nfix t all mca/thermal T0 300\n" +
+          run_deck + "\nlog none");
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("automata are at or above T_melt of their material at step 0"),
+            std::string::npos);
+  const double n = sim.eval("f_t[11]");
+  std::printf("[ melting ] %g automata at or above T_melt, of %g\n", n, sim.eval("count(all)"));
+  EXPECT_GT(n, 0.0);
+  EXPECT_LT(n, sim.eval("count(all)"));
+}
+
 // a NaN or infinity appearing during a run (here put into one automaton's velocity, or its
 // spin) ends the run at once with an error naming the automaton and the step
 TEST(BadInput, non_finite_state_during_run)

@@ -136,6 +136,29 @@ TEST(MaterialFile, errors_name_block_key_and_range)
       {D16T + "interface D16T D16T\n link_initial sometimes\nend\n",
        "key 'link_initial' expects yes or no, got 'sometimes'"},
       {D16T + "interface D16T D16T\n curve 0 1 1 2\nend\n", "unknown key 'curve'"},
+      // heat (fix mca/thermal)
+      {"material A\n E 1e9\n nu 0.3\n density 1\n conductivity -1\n heat_capacity 900\nend\n",
+       "conductivity = -1 out of range (valid: conductivity > 0 W/m/K)"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n conductivity 100\n heat_capacity 0\nend\n",
+       "heat_capacity = 0 out of range (valid: heat_capacity > 0 J/kg/K)"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n conductivity 100\nend\n",
+       "material A: give both conductivity and heat_capacity"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n taylor_quinney 1.2\nend\n",
+       "taylor_quinney = 1.2 out of range (valid: 0 <= taylor_quinney <= 1)"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n T_ref -3\nend\n",
+       "T_ref = -3 out of range (valid: T_ref >= 0 K)"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n jc_m 0\nend\n",
+       "jc_m = 0 out of range (valid: jc_m > 0)"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n conductivity 1\n heat_capacity 1\n jc_m "
+       "1\nend\n",
+       "material A: thermal softening needs both T_melt and jc_m"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n conductivity 1\n heat_capacity 1\n T_melt "
+       "250\n jc_m 1\nend\n",
+       "material A: T_melt = 250 K must be > T_ref = 293.15 K"},
+      {"material A\n E 1e9\n nu 0.3\n density 1\n T_melt 900\n jc_m 1\nend\n",
+       "thermal softening (T_melt, jc_m) needs conductivity and heat_capacity"},
+      {D16T + "interface D16T D16T\n contact_conductance -5\nend\n",
+       "contact_conductance = -5 out of range (valid: contact_conductance >= 0 W/m^2/K)"},
   };
   for (const auto &c : cases) {
     const std::string msg = parse_error(c.text);

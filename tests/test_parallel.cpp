@@ -18,7 +18,7 @@ const double D = 1.0e-3;
 // whose contacts bond (fix mca/bond), so link counts are compared too
 // drift: the uniform x velocity (m/s) on which the deck's velocity field rides
 std::string deck(int dim, bool newton, bool plastic = false, bool bond = false,
-                 double drift = 1000.0)
+                 double drift = 1000.0, bool thermal = false)
 {
   std::string s = "newton " + std::string(newton ? "on" : "off") + "\n";
   if (dim == 2) {
@@ -35,6 +35,7 @@ std::string deck(int dim, bool newton, bool plastic = false, bool bond = false,
        "pair_style mca\npair_coeff * * " +
       repo_dir() +
       (bond ? "/tests/data/plastic.mca WELD WELD\nfix pl all mca/plasticity\nfix bd all mca/bond\n"
+           : thermal ? "/tests/data/thermal.mca ALPL ALPL\nfix pl all mca/plasticity\n"
            : plastic ? "/tests/data/plastic.mca BILIN BILIN\nfix pl all mca/plasticity\n"
                      : "/tests/data/elastic.mca NU33 NU33\n") +
       "fix 1 all nve/sphere\ntimestep 1.0e-8\n"
@@ -56,19 +57,35 @@ std::string deck(int dim, bool newton, bool plastic = false, bool bond = false,
       "compute e all mca/atom epl wpl\n"
       "thermo_modify lost error\n";
   if (dim == 2) s += "fix 2 all enforce2d\n";
+  // heat: a non-uniform start, conduction, plastic heating and convection on the free faces
+  if (thermal)
+    s += "fix tp all property/atom temperature heatflow ghost yes\n"
+         "variable T0 atom 300.0+50.0*sin(id*0.37)\nset group all temperature v_T0\n"
+         "fix th all mca/thermal boundary all 1.0e5 290.0\n";
   return s;
 }
 
 struct State {
   std::vector<double> x, v, s, e;    // e: eps_pl, w_pl
   std::vector<double> links;         // fix mca/bond: broken, formed in total, linked now
+  std::vector<double> T, heat;       // fix mca/thermal: temperatures; the heat tallies
 };
 
 State snapshot(Sim &sim)
 {
-  State st{sim.gather("x", 3), sim.gather("v", 3), sim.gather("c_s", 6), sim.gather("c_e", 2), {}};
+  State st{sim.gather("x", 3),
+           sim.gather("v", 3),
+           sim.gather("c_s", 6),
+           sim.gather("c_e", 2),
+           {},
+           {},
+           {}};
   if (sim.eval("is_defined(fix,bd)") != 0.0)
     st.links = {sim.eval("f_bd[3]"), sim.eval("f_bd[4]"), sim.eval("f_bd[5]")};
+  if (sim.eval("is_defined(fix,th)") != 0.0) {
+    st.T = sim.gather("temperature");
+    for (int k = 1; k <= 10; k++) st.heat.push_back(sim.eval("f_th[" + std::to_string(k) + "]"));
+  }
   return st;
 }
 
@@ -130,6 +147,21 @@ void expect_same(const State &ref, const State &got, const std::string &what)
   // link counts (integers): exact
   ASSERT_EQ(ref.links.size(), got.links.size()) << what;
   for (size_t k = 0; k < ref.links.size(); k++) EXPECT_EQ(ref.links[k], got.links[k]) << what;
+  // temperatures (~300 K, ulps ~6e-14 K) and the heat tallies to round-off
+  ASSERT_EQ(ref.T.size(), got.T.size()) << what;
+  ASSERT_EQ(ref.heat.size(), got.heat.size()) << what;
+  double dT = 0.0, dh = 0.0;
+  for (size_t k = 0; k < ref.T.size(); k++) dT = std::max(dT, std::fabs(ref.T[k] - got.T[k]));
+  for (size_t k = 0; k < ref.heat.size(); k++)
+    dh = std::max(dh,
+                  std::fabs(ref.heat[k] - got.heat[k]) / std::max(1.0e-30, std::fabs(ref.heat[k])));
+  if (!ref.T.empty()) {
+    std::printf("[ %s ] max |dT| %.2e K, heat tallies |d|/|value| %.2e (plastic heat %.4g J, "
+                "lost %.4g J, max T %.6g K)\n",
+                what.c_str(), dT, dh, got.heat[0], got.heat[5], got.heat[7]);
+    EXPECT_LT(dT, 1.0e-10) << what;
+    EXPECT_LT(dh, 1.0e-9) << what;
+  }
   if (!ref.links.empty())
     std::printf(
         "[ %s ] links broken %.0f, formed %.0f, linked now %.0f (reference %.0f %.0f %.0f)\n",
@@ -141,18 +173,20 @@ const int NSTEPS = 300;
 
 }    // namespace
 
-// parameter: dimension (2, 3), plus 10 for the plastic deck, plus 20 for plastic + bonds
+// parameter: dimension (2, 3), plus 10 for the plastic deck, plus 20 for plastic + bonds, plus
+// 30 for plastic + heat
 class Parallel : public ::testing::TestWithParam<int> {};
 
 TEST_P(Parallel, V9_rank_count_and_newton_invariance)
 {
   const int dim = GetParam() % 10;
-  const bool plastic = GetParam() > 10, bond = GetParam() > 20;
+  const bool thermal = GetParam() > 30;
+  const bool plastic = GetParam() > 10, bond = GetParam() > 20 && !thermal;
   // snapshots while the two halves are in contact (step 100) and after the rebound (300)
   State ref[2];
   on_ranks(1, [&](MPI_Comm comm) {
     Sim sim(comm);
-    sim.cmd(deck(dim, true, plastic, bond) + "run 100");
+    sim.cmd(deck(dim, true, plastic, bond, 1000.0, thermal) + "run 100");
     ref[0] = snapshot(sim);
     sim.cmd("run " + std::to_string(NSTEPS - 100));
     ref[1] = snapshot(sim);
@@ -184,7 +218,7 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
       State got[2];
       on_ranks(n, [&](MPI_Comm comm) {
         Sim sim(comm);
-        sim.cmd(deck(dim, newton, plastic, bond) + "run 100");
+        sim.cmd(deck(dim, newton, plastic, bond, 1000.0, thermal) + "run 100");
         got[0] = snapshot(sim);
         sim.cmd("run " + std::to_string(NSTEPS - 100));
         got[1] = snapshot(sim);
@@ -193,7 +227,8 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
         for (int k = 0; k < 2; k++)
           expect_same(ref[k], got[k],
                       std::to_string(dim) +
-                          (bond          ? "D bonds"
+                          (thermal       ? "D heat"
+                               : bond    ? "D bonds"
                                : plastic ? "D plastic"
                                          : "D") +
                           " np " + std::to_string(n) + " newton " + (newton ? "on" : "off") +
@@ -205,14 +240,15 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
 TEST_P(Parallel, V10_restart_equals_continuous_run)
 {
   const int dim = GetParam() % 10;
-  const bool plastic = GetParam() > 10, bond = GetParam() > 20;
+  const bool thermal = GetParam() > 30;
+  const bool plastic = GetParam() > 10, bond = GetParam() > 20 && !thermal;
   const int n = world_size();
   const std::string file = std::string(MCA_BINARY_DIR) + "/v10_" + std::to_string(GetParam()) +
       "d_np" + std::to_string(n) + ".restart";
   State cont, restarted;
   on_ranks(n, [&](MPI_Comm comm) {
     Sim sim(comm);
-    sim.cmd(deck(dim, true, plastic, bond) + "run " + std::to_string(NSTEPS / 2) +
+    sim.cmd(deck(dim, true, plastic, bond, 1000.0, thermal) + "run " + std::to_string(NSTEPS / 2) +
             "\nwrite_restart " + file + "\nrun " + std::to_string(NSTEPS / 2));
     cont = snapshot(sim);
   });
@@ -224,6 +260,9 @@ TEST_P(Parallel, V10_restart_equals_continuous_run)
             "compute e all mca/atom epl wpl\n" +
             std::string(plastic ? "fix pl all mca/plasticity\n" : "") +
             std::string(bond ? "fix bd all mca/bond\n" : "") +
+            std::string(thermal ? "fix tp all property/atom temperature heatflow ghost yes\n"
+                                  "fix th all mca/thermal boundary all 1.0e5 290.0\n"
+                                : "") +
             std::string(dim == 2 ? "fix 2 all enforce2d\n" : "") + "run " +
             std::to_string(NSTEPS / 2));
     restarted = snapshot(sim);
@@ -231,13 +270,14 @@ TEST_P(Parallel, V10_restart_equals_continuous_run)
   if (world_rank() == 0)
     expect_same(cont, restarted,
                 std::to_string(dim) +
-                    (bond          ? "D bonds"
+                    (thermal       ? "D heat"
+                         : bond    ? "D bonds"
                          : plastic ? "D plastic"
                                    : "D") +
                     " restart np " + std::to_string(n));
 }
 
-INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13, 22, 23));
+INSTANTIATE_TEST_SUITE_P(Dim, Parallel, ::testing::Values(2, 3, 12, 13, 22, 23, 32, 33));
 
 // Restart in a periodic box is exact: a 2D hex block, periodic in x and y, with plasticity and
 // bonds and velocities that carry automata across the boundary within the first step; 1 step,

@@ -138,9 +138,11 @@ struct Sample {
 
 // block of one material under a strain path (waypoints of the engineering strain), samples
 // every 1/nsamp of each leg
+// (file: the material file; heat: the commands that give the automata a temperature)
 std::vector<Sample> run_path(const std::string &lattice, const std::string &mat,
                              const std::vector<double> &waypoints, double rate, int nsamp,
-                             MPI_Comm comm = MPI_COMM_SELF)
+                             MPI_Comm comm = MPI_COMM_SELF, const std::string &file = "",
+                             const std::string &heat = "")
 {
   const double d = 1.0e-3;
   Sim sim(comm);
@@ -152,8 +154,9 @@ std::vector<Sample> run_path(const std::string &lattice, const std::string &mat,
     sim.cmd(square_block_2d(12, 42, d));
   else
     sim.cmd(fcc_block_3d(4, 4, 10, d));
-  sim.cmd("neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + plastic_file() + " " + mat +
-          " " + mat + "\nfix plast all mca/plasticity");
+  sim.cmd("neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
+          (file.empty() ? plastic_file() : file) + " " + mat + " " + mat +
+          "\nfix plast all mca/plasticity\n" + heat);
   // strain over the core's height
   UniaxialRig rig(sim, d, 2.0e-8, 0.08, 0.3, lattice == "square");
   const std::string col = (rig.dim == 2) ? "syy" : "szz";
@@ -306,6 +309,42 @@ TEST(Plasticity, V4_square_bilinear_compression)
 TEST(Plasticity, V4_fcc_table_tension)
 {
   check_curve("fcc", "TABLE", +1);
+}
+
+// Thermal softening (Johnson-Cook, eq. 14): a hex block held at 600 K (the heat sources off,
+// so that it stays there) yields on f sigma_pl, f = 1 - T*^m, T* = (T - T_ref) / (T_melt -
+// T_ref): ALJC of tests/data/thermal.mca is BILIN with T_ref 293.15 K, T_melt 775 K, m = 1.5,
+// f = 0.492. The core's stress against the J2 point of the scaled curve, within 2%.
+TEST(Plasticity, thermal_softening_is_johnson_cook)
+{
+  const double T = 600.0, f = 1.0 - std::pow((T - 293.15) / (775.0 - 293.15), 1.5);
+  const int nsamp = 24;
+  const auto path = run_path("hex", "ALJC", {-0.006}, 20.0, nsamp, MPI_COMM_SELF,
+                             repo_dir() + "/tests/data/thermal.mca",
+                             "fix tp all property/atom temperature ghost yes\n"
+                             "set group all temperature " +
+                                 num(T) +
+                                 "\nfix th all mca/thermal plastic no friction no fracture no "
+                                 "viscous no\n");
+  Curve c = j2_curve_of("BILIN");
+  for (double &s : c.s) s *= f;
+  c.tail *= f;
+  MaterialPoint mp(c, 2);
+  double eprev = 0.0;
+  int checked = 0;
+  for (int k = 0; k < nsamp; k++) {
+    const Sample &s = path[k];
+    for (int j = 0; j < 400; j++) mp.step((s.eps - eprev) / 400);
+    eprev = s.eps;
+    if (k < nsamp - 9 || (k - nsamp) % 2 == 0) continue;
+    std::printf("[ softening ] T %.0f K, f %.4f: eps %+.5f sigma %.5g Pa, J2 point %.5g Pa "
+                "(%+.2f%%), eps_pl %.3e\n",
+                T, f, s.eps, s.sig, mp.axial(), 100 * (s.sig / mp.axial() - 1), s.epl);
+    EXPECT_GT(mp.epl, 2.0e-3);
+    EXPECT_NEAR(s.sig / mp.axial(), 1.0, 0.02);
+    checked++;
+  }
+  EXPECT_EQ(checked, 5);
 }
 
 // V4: hydrostatic compression to more than 3 sigma_y gives no plastic strain. All automata

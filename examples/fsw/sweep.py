@@ -3,11 +3,14 @@
 
 Runs examples/fsw/in.fsw for V_rot/V_trans = 38, 19, 9.5 (V_rot = 7.6 m/s, V_trans = 0.2,
 0.4, 0.8 m/s), writes fsw_table.csv (porosity, crack content, seam widths, tool torque,
-run time per regime), porosity_vs_ratio.png next to the paper's values, and keeps each
-regime's weld pictures in <outdir>/ratio_<r>/.
+run time per regime; with --replicas N the mean, standard deviation and 95% confidence
+interval over N runs, each perturbed by a random velocity field of 1e-9 m/s from its seed),
+fsw_runs.csv (every run), porosity_vs_ratio.png next to the paper's values, and keeps each
+run's weld pictures in <outdir>/ratio_<r>[_s<seed>]/.
 
   PYTHONPATH=build/python python3 examples/fsw/sweep.py [--jobs 2] [--quick] [--d 0.25e-3]
-      [--ms 100] [--travel 9e-3] [--ratios 38,19,9.5] [--outdir fsw_sweep]
+      [--ms 100] [--travel 9e-3] [--ratios 38,19,9.5] [--thermal] [--replicas N]
+      [--outdir fsw_sweep]
   mpirun -np 2 python3 examples/fsw/sweep.py --mpi     (with python3-mpi4py: each regime on
                                                         all ranks, one after the other)
 Without --mpi the regimes run as --jobs separate serial LAMMPS instances at once.
@@ -24,11 +27,16 @@ PAPER = {38.0: 4.2, 19.0: 6.5, 9.5: 23.4}    # Table 1, porosity vol.%
 VROT = 7.6
 
 
-def run_regime(ratio, args, comm=None):
-    """One regime: returns a dict of results (rank 0) or None."""
+def run_dir(outdir, ratio, seed):
+    """A run's directory: ratio_<r> (no perturbation) or ratio_<r>_s<seed> (a replica)."""
+    return os.path.join(os.path.abspath(outdir), f"ratio_{ratio:g}" + (f"_s{seed}" if seed else ""))
+
+
+def run_regime(ratio, args, comm=None, seed=0):
+    """One regime (one replica): returns a dict of results (rank 0) or None."""
     from lammps import lammps
 
-    out = os.path.join(os.path.abspath(args.outdir), f"ratio_{ratio:g}")
+    out = run_dir(args.outdir, ratio, seed)
     os.makedirs(out, exist_ok=True)
     vtrans = VROT / ratio
     cmd = ["-nocite", "-log", os.path.join(out, "log.lammps"), "-screen", "none",
@@ -38,6 +46,10 @@ def run_regime(ratio, args, comm=None):
         cmd += ["-var", "d", repr(args.d)]
     if args.travel:
         cmd += ["-var", "travel", repr(args.travel)]
+    if args.thermal:
+        cmd += ["-var", "thermal", "1"]
+    if seed:
+        cmd += ["-var", "seed", str(seed)]
     t0 = time.time()
     cwd = os.getcwd()
     os.chdir(HERE)    # the deck finds ../../potentials
@@ -49,6 +61,7 @@ def run_regime(ratio, args, comm=None):
     lmp.close()
     os.chdir(cwd)
     res = collect(out, ratio)
+    res["seed"] = seed
     res["steps"], res["ranks"], res["automata"] = steps, ranks, natoms
     res["wall_s"] = time.time() - t0
     return res
@@ -76,6 +89,12 @@ def collect(out, ratio):
         "links_formed": vals["links_formed"],
     }
     res["seam_below_over_above"] = res["seam_below_mm"] / max(res["seam_above_mm"], 1e-30)
+    # with heat (-var thermal 1): peak temperature, heat input and partition, thermocouples
+    for k in ("peak_T", "peak_over_Tmelt", "peak_dx_from_tool", "peak_dy_from_joint", "molten",
+              "heat_input", "torque_x_omega", "heat_plastic", "heat_friction", "cold_work",
+              "heat_in_tool", "heat_lost_to_frame", "T_above_1mm", "T_below_1mm"):
+        if k in vals:
+            res[k] = vals[k]
     # mean tool torque and force over the second half of the weld (tool.dat columns:
     # time x Fx Fy Tz ...)
     rows = [list(map(float, line.split())) for line in open(os.path.join(out, "tool.dat"))
@@ -135,12 +154,42 @@ def analyse(out, R=1.5e-3):
 
 
 def worker(item):
-    ratio, args = item
-    print(f"[sweep] V_rot/V_trans = {ratio:g}: started", flush=True)
-    r = run_regime(ratio, args)
-    print(f"[sweep] V_rot/V_trans = {ratio:g}: porosity {r['porosity_pct']:.2f} vol.% (paper "
+    ratio, seed, args = item
+    tag = f"V_rot/V_trans = {ratio:g}" + (f", replica {seed}" if seed else "")
+    print(f"[sweep] {tag}: started", flush=True)
+    r = run_regime(ratio, args, seed=seed)
+    print(f"[sweep] {tag}: porosity {r['porosity_pct']:.2f} vol.% (paper "
           f"{r['paper_porosity_pct']}), crack {r['crack_pct']:.2f}%, {r['wall_s']:.0f} s", flush=True)
     return r
+
+
+# two-sided 95% points of Student's t for 1..30 degrees of freedom (then the normal's 1.96)
+T95 = [12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179,
+       2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
+       2.060, 2.056, 2.052, 2.048, 2.045, 2.042]
+
+
+def ensemble(runs, keys):
+    """Mean, sample standard deviation and 95% confidence half-width of the mean of each key
+    over the replicas of one regime (a single run: std and CI are nan)."""
+    import math
+
+    out = {"ratio": runs[0]["ratio"], "replicas": len(runs)}
+    n = len(runs)
+    for k in keys:
+        v = [r[k] for r in runs if k in r and isinstance(r[k], (int, float)) and math.isfinite(r[k])]
+        if not v:
+            continue
+        m = sum(v) / len(v)
+        out[k] = m
+        if len(v) > 1:
+            sd = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1))
+            t = T95[len(v) - 2] if len(v) - 1 <= len(T95) else 1.96
+            out[k + "_std"], out[k + "_ci95"] = sd, t * sd / math.sqrt(len(v))
+        else:
+            out[k + "_std"] = out[k + "_ci95"] = float("nan")
+    out["replicas"] = n
+    return out
 
 
 def plot(results, outdir):
@@ -152,7 +201,11 @@ def plot(results, outdir):
 
     rs = sorted(results, key=lambda r: r["ratio"])
     fig, ax = plt.subplots(figsize=(6, 4))
-    ax.plot([r["ratio"] for r in rs], [r["porosity_pct"] for r in rs], "o-", label="MCA (this package)")
+    ci = [r.get("porosity_pct_ci95", float("nan")) for r in rs]
+    n = rs[0].get("replicas", 1)
+    ax.errorbar([r["ratio"] for r in rs], [r["porosity_pct"] for r in rs],
+                yerr=None if n < 2 else ci, fmt="o-", capsize=4,
+                label="MCA (this package)" + (f": mean of {n} replicas, 95% CI" if n > 1 else ""))
     ax.plot(sorted(PAPER), [PAPER[k] for k in sorted(PAPER)], "s--", label="seed paper, Table 1")
     ax.set_xlabel(r"$V_{rot}/V_{trans}$")
     ax.set_ylabel("porosity of the weld (vol.%)")
@@ -189,6 +242,9 @@ def main():
     ap.add_argument("--d", type=float, default=None, help="automaton size (m)")
     ap.add_argument("--travel", type=float, default=None, help="tool travel (m)")
     ap.add_argument("--ms", type=float, default=100.0, help="mass scaling factor")
+    ap.add_argument("--thermal", action="store_true", help="with heat (in.fsw -var thermal 1)")
+    ap.add_argument("--replicas", type=int, default=1,
+                    help="runs per regime, each perturbed by its seed (in.fsw -var seed)")
     ap.add_argument("--outdir", default="fsw_sweep")
     ap.add_argument("--report", action="store_true",
                     help="no runs: rebuild the table and plots from the regimes in --outdir")
@@ -203,65 +259,91 @@ def main():
     # longest regime first, so that parallel jobs finish together
     ratios.sort(reverse=True)
 
+    seeds = list(range(1, args.replicas + 1)) if args.replicas > 1 else [0]
+    jobs = [(r, sd) for r in ratios for sd in seeds]
     t0 = time.time()
     if args.report:
-        results = []
-        for r in ratios:
-            out = os.path.join(args.outdir, f"ratio_{r:g}")
+        runs = []
+        for r, sd in jobs:
+            out = run_dir(args.outdir, r, sd)
             res = collect(out, r)
-            res["wall_s"] = float("nan")
+            res["seed"], res["wall_s"] = sd, float("nan")
             for line in open(os.path.join(out, "log.lammps")):
                 if line.startswith("Total wall time:"):
                     h, m, sec = map(int, line.split()[-1].split(":"))
                     res["wall_s"] = 3600 * h + 60 * m + sec
-            results.append(res)
+            runs.append(res)
     elif args.mpi:
         from mpi4py import MPI
 
         comm = MPI.COMM_WORLD
-        results = []
-        for r in ratios:
+        runs = []
+        for r, sd in jobs:
             if comm.rank == 0:
-                print(f"[sweep] V_rot/V_trans = {r:g}: started on {comm.size} ranks", flush=True)
-            res = run_regime(r, args, comm)
+                print(f"[sweep] V_rot/V_trans = {r:g}, seed {sd}: started on {comm.size} ranks",
+                      flush=True)
+            res = run_regime(r, args, comm, seed=sd)
             if comm.rank == 0:
-                print(f"[sweep] V_rot/V_trans = {r:g}: porosity {res['porosity_pct']:.2f} vol.%, "
-                      f"{res['wall_s']:.0f} s", flush=True)
-            results.append(res)
+                print(f"[sweep] V_rot/V_trans = {r:g}, seed {sd}: porosity "
+                      f"{res['porosity_pct']:.2f} vol.%, {res['wall_s']:.0f} s", flush=True)
+            runs.append(res)
         if comm.rank != 0:
             return
     elif args.jobs > 1:
         with multiprocessing.get_context("spawn").Pool(args.jobs) as pool:
-            results = pool.map(worker, [(r, args) for r in ratios], chunksize=1)
+            runs = pool.map(worker, [(r, sd, args) for r, sd in jobs], chunksize=1)
     else:
-        results = [worker((r, args)) for r in ratios]
+        runs = [worker((r, sd, args)) for r, sd in jobs]
 
-    table = os.path.join(args.outdir, "fsw_table.csv")
-    keys = ["ratio", "V_trans_m_s", "porosity_pct", "paper_porosity_pct", "crack_pct",
+    keys = ["V_trans_m_s", "porosity_pct", "paper_porosity_pct", "crack_pct",
             "seam_above_mm", "seam_below_mm", "seam_below_over_above", "torque_N_m", "Fx_N",
             "front_density", "front_pressure_MPa", "rear_pressure_MPa",
             "tool_work_J", "energy_residual", "links_broken", "links_formed", "automata",
             "automata_in_seam", "steps", "ranks", "wall_s"]
-    with open(table, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+    if args.thermal:
+        keys[-3:-3] = ["peak_T", "peak_over_Tmelt", "peak_dx_from_tool", "peak_dy_from_joint",
+                       "molten", "heat_input", "torque_x_omega", "heat_plastic", "heat_friction",
+                       "cold_work", "heat_in_tool", "heat_lost_to_frame", "T_above_1mm",
+                       "T_below_1mm"]
+    # every run, then per regime the ensemble: mean, std and 95% CI of every measure
+    with open(os.path.join(args.outdir, "fsw_runs.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["ratio", "seed"] + keys, extrasaction="ignore")
         w.writeheader()
-        for r in sorted(results, key=lambda r: -r["ratio"]):
+        for r in sorted(runs, key=lambda r: (-r["ratio"], r["seed"])):
             w.writerow(r)
-    print(f"[sweep] table: {table}")
+    results = []
+    for r in sorted(ratios, reverse=True):
+        mine = [x for x in runs if x["ratio"] == r]
+        e = ensemble(mine, keys)
+        e["mixing_profile"] = mine[0]["mixing_profile"]
+        results.append(e)
+    table = os.path.join(args.outdir, "fsw_table.csv")
+    cols = ["ratio", "replicas"]
+    for k in keys:
+        cols += [k] if args.replicas < 2 else [k, k + "_std", k + "_ci95"]
+    with open(table, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=cols, extrasaction="ignore")
+        w.writeheader()
+        for r in results:
+            w.writerow(r)
+    print(f"[sweep] table: {table} (every run: fsw_runs.csv)")
     with open(os.path.join(args.outdir, "mixing_behind_tool.csv"), "w") as f:
         f.write("ratio,distance_behind_rear_edge_over_R,Me2_share_above_joint,Me1_share_below_joint\n")
-        for r in sorted(results, key=lambda r: -r["ratio"]):
+        for r in results:
             for dist, fa, fb in r["mixing_profile"]:
                 f.write(f"{r['ratio']:g},{dist:.3f},{fa:.4f},{fb:.4f}\n")
     try:
         print(f"[sweep] plot: {plot(results, args.outdir)}")
     except ImportError:
         print("[sweep] matplotlib missing: no plot (apt-get install python3-matplotlib)")
-    por = [r["porosity_pct"] for r in sorted(results, key=lambda r: -r["ratio"])]
+    por = [r["porosity_pct"] for r in results]
+    ci = [r.get("porosity_pct_ci95", float("nan")) for r in results]
     mono = all(a < b for a, b in zip(por, por[1:]))
-    print(f"[sweep] porosity {' / '.join(f'{p:.2f}' for p in por)} vol.% for ratios "
-          f"{' / '.join(f'{r:g}' for r in sorted(ratios, reverse=True))}; monotonic rise: {mono}; "
-          f"total {time.time() - t0:.0f} s")
+    pm = " / ".join(f"{p:.2f}" + (f" +- {c:.2f}" if c == c else "") for p, c in zip(por, ci))
+    print(f"[sweep] porosity {pm} vol.% for ratios "
+          f"{' / '.join(f'{r:g}' for r in sorted(ratios, reverse=True))} "
+          f"({results[0]['replicas']} run(s) each{', mean +- 95% CI' if args.replicas > 1 else ''}); "
+          f"means rise monotonically: {mono}; total {time.time() - t0:.0f} s")
 
 
 if __name__ == "__main__":

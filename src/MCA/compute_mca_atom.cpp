@@ -40,11 +40,13 @@ enum Column {
   WFRIC,
   WFRAC,
   WVISC,
+  TEMP,
   NCOLUMNS
 };
-const char *const names[NCOLUMNS] = {
-    "sxx", "syy", "szz",   "sxy",      "sxz",    "syz",      "seq",   "smean", "eps_eq", "epl",
-    "wpl", "dw",  "nlink", "ncontact", "damage", "material", "wplas", "wfric", "wfrac",  "wvisc"};
+const char *const names[NCOLUMNS] = {"sxx",   "syy",      "szz",    "sxy",      "sxz",   "syz",
+                                     "seq",   "smean",    "eps_eq", "epl",      "wpl",   "dw",
+                                     "nlink", "ncontact", "damage", "material", "wplas", "wfric",
+                                     "wfrac", "wvisc",    "temp"};
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -59,7 +61,8 @@ ComputeMCAAtom::ComputeMCAAtom(LAMMPS *lmp, int narg, char **arg) :
     if (c == NCOLUMNS)
       error->all(FLERR,
                  "Compute mca/atom: unknown name {} (valid: sxx syy szz sxy sxz syz seq smean "
-                 "eps_eq epl wpl dw nlink ncontact damage material wplas wfric wfrac wvisc)",
+                 "eps_eq epl wpl dw nlink ncontact damage material wplas wfric wfrac wvisc "
+                 "temp)",
                  arg[iarg]);
     columns.push_back(c);
   }
@@ -123,6 +126,8 @@ double ComputeMCAAtom::value(int i, int column) const
     case WFRAC:
     case WVISC:
       return pair->dissipation()[i][W_PLAS + (column - WPLAS)];
+    case TEMP:    // LAMMPS's per-atom temperature (fix mca/thermal), 0 K without it
+      return atom->temperature_flag ? atom->temperature[i] : 0.0;
     default:
       return 0.0;
   }

@@ -187,10 +187,37 @@ void MaterialFile::parse(const std::string &text, const std::string &filename)
                      mat.eps_max);
       } else if (key == "rigid") {
         mat.rigid = yesno(val, where, key, error);
+      } else if (key == "conductivity") {
+        mat.conductivity = number(val, where, key, error);
+        if (!(mat.conductivity > 0.0))
+          error->all(FLERR, "{}: conductivity = {} out of range (valid: conductivity > 0 W/m/K)",
+                     where, mat.conductivity);
+      } else if (key == "heat_capacity") {
+        mat.heat_capacity = number(val, where, key, error);
+        if (!(mat.heat_capacity > 0.0))
+          error->all(FLERR, "{}: heat_capacity = {} out of range (valid: heat_capacity > 0 J/kg/K)",
+                     where, mat.heat_capacity);
+      } else if (key == "taylor_quinney") {
+        mat.taylor_quinney = number(val, where, key, error);
+        if (!(mat.taylor_quinney >= 0.0 && mat.taylor_quinney <= 1.0))
+          error->all(FLERR,
+                     "{}: taylor_quinney = {} out of range (valid: 0 <= taylor_quinney <= 1)",
+                     where, mat.taylor_quinney);
+      } else if (key == "T_ref") {
+        mat.T_ref = number(val, where, key, error);
+        if (!(mat.T_ref >= 0.0))
+          error->all(FLERR, "{}: T_ref = {} out of range (valid: T_ref >= 0 K)", where, mat.T_ref);
+      } else if (key == "T_melt") {
+        mat.T_melt = number(val, where, key, error);
+      } else if (key == "jc_m") {
+        mat.jc_m = number(val, where, key, error);
+        if (!(mat.jc_m > 0.0))
+          error->all(FLERR, "{}: jc_m = {} out of range (valid: jc_m > 0)", where, mat.jc_m);
       } else {
         error->all(FLERR,
                    "{}: unknown key '{}' (valid: E nu K G density yield hardening curve "
-                   "sigma_t sigma_c eps_max rigid end)",
+                   "sigma_t sigma_c eps_max rigid conductivity heat_capacity taylor_quinney T_ref "
+                   "T_melt jc_m end)",
                    where, key);
       }
     } else {
@@ -212,10 +239,17 @@ void MaterialFile::parse(const std::string &text, const std::string &filename)
         ifc.bonding = true;
       } else if (key == "link_initial") {
         ifc.link_initial = yesno(val, where, key, error);
+      } else if (key == "contact_conductance") {
+        ifc.contact_conductance = number(val, where, key, error);
+        if (!(ifc.contact_conductance >= 0.0))
+          error->all(FLERR,
+                     "{}: contact_conductance = {} out of range (valid: contact_conductance >= 0 "
+                     "W/m^2/K)",
+                     where, ifc.contact_conductance);
       } else {
         error->all(FLERR,
                    "{}: unknown key '{}' (valid: mu eta sigma_link_min sigma_link_max W_min "
-                   "W_max link_initial end)",
+                   "W_max link_initial contact_conductance end)",
                    where, key);
       }
     }
@@ -270,6 +304,15 @@ void MaterialFile::check_material(Material &m, const std::string &where)
   const int nfrac = (m.sigma_t > 0.0) + (m.sigma_c > 0.0) + (m.eps_max > 0.0);
   if (nfrac != 0 && nfrac != 3)
     error->all(FLERR, "{}: give all of sigma_t, sigma_c, eps_max (each > 0) or none", where);
+  if ((m.conductivity > 0.0) != (m.heat_capacity > 0.0))
+    error->all(FLERR, "{}: give both conductivity and heat_capacity (each > 0) or neither", where);
+  if ((m.jc_m > 0.0) != (m.T_melt != 0.0))
+    error->all(FLERR, "{}: thermal softening needs both T_melt and jc_m (or neither)", where);
+  if (m.jc_m > 0.0 && !(m.T_melt > m.T_ref))
+    error->all(FLERR, "{}: T_melt = {} K must be > T_ref = {} K", where, m.T_melt, m.T_ref);
+  if (m.jc_m > 0.0 && !m.thermal())
+    error->all(FLERR, "{}: thermal softening (T_melt, jc_m) needs conductivity and heat_capacity",
+               where);
 }
 
 void MaterialFile::check_interface(const Interface &f, const std::string &where)
@@ -326,11 +369,18 @@ std::string MCA_NS::material_text(const std::vector<Material> &materials,
     if (m.sigma_t > 0.0)
       t += fmt::format("sigma_t {:.17g}\nsigma_c {:.17g}\neps_max {:.17g}\n", m.sigma_t, m.sigma_c,
                        m.eps_max);
+    if (m.thermal())
+      t += fmt::format("conductivity {:.17g}\nheat_capacity {:.17g}\ntaylor_quinney {:.17g}\n",
+                       m.conductivity, m.heat_capacity, m.taylor_quinney);
+    if (m.softens())
+      t += fmt::format("T_ref {:.17g}\nT_melt {:.17g}\njc_m {:.17g}\n", m.T_ref, m.T_melt, m.jc_m);
     t += fmt::format("rigid {}\nend\n", m.rigid ? "yes" : "no");
   }
   for (const auto &f : interfaces) {
     t += fmt::format("interface {} {}\nmu {:.17g}\neta {:.17g}\nlink_initial {}\n", f.name1,
                      f.name2, f.mu, f.eta, f.link_initial ? "yes" : "no");
+    if (f.contact_conductance > 0.0)
+      t += fmt::format("contact_conductance {:.17g}\n", f.contact_conductance);
     if (f.bonding)
       t += fmt::format("sigma_link_min {:.17g}\nsigma_link_max {:.17g}\nW_min {:.17g}\n"
                        "W_max {:.17g}\n",

@@ -28,6 +28,16 @@ namespace MCA_NS {
     double sigma_c = 0.0;         // Pa, compressive strength of a link
     double eps_max = 0.0;         // strain for full kinetic debonding
     bool rigid = false;           // non-destructive (the tool)
+    // heat (fix mca/thermal): a material takes part when it has conductivity and heat_capacity
+    double conductivity = 0.0;      // W/m/K
+    double heat_capacity = 0.0;     // J/kg/K
+    double taylor_quinney = 0.9;    // fraction of the plastic work that becomes heat
+    // Johnson-Cook thermal softening sigma_pl (1 - T*^m), T* = (T - T_ref)/(T_melt - T_ref);
+    // off while jc_m = 0
+    double T_ref = 293.15, T_melt = 0.0, jc_m = 0.0;    // K, K, -
+
+    bool thermal() const { return conductivity > 0.0 && heat_capacity > 0.0; }
+    bool softens() const { return jc_m > 0.0; }
 
     double lambda() const { return K - 2.0 * G / 3.0; }
     double p_modulus() const { return K + 4.0 * G / 3.0; }
@@ -36,14 +46,15 @@ namespace MCA_NS {
   // One interface block: parameters of pairs between two materials.
   struct Interface {
     std::string name1, name2;
-    double mu = 0.0;                // Coulomb friction coefficient of unlinked contact
-    double eta = 0.0;               // viscous friction, Pa s/m
-    double sigma_link_min = 0.0;    // Pa, compression needed to bond
-    double sigma_link_max = 0.0;    // Pa
-    double W_min = 0.0;             // J/m^3, plastic work for full bonding at sigma_link_min
-    double W_max = 0.0;             // J/m^3, plastic work for full bonding at sigma_link_max
-    bool link_initial = false;      // touching pairs of different types start linked
-    bool bonding = false;           // true when the bonding keys were given
+    double mu = 0.0;                     // Coulomb friction coefficient of unlinked contact
+    double eta = 0.0;                    // viscous friction, Pa s/m
+    double sigma_link_min = 0.0;         // Pa, compression needed to bond
+    double sigma_link_max = 0.0;         // Pa
+    double W_min = 0.0;                  // J/m^3, plastic work for full bonding at sigma_link_min
+    double W_max = 0.0;                  // J/m^3, plastic work for full bonding at sigma_link_max
+    bool link_initial = false;           // touching pairs of different types start linked
+    bool bonding = false;                // true when the bonding keys were given
+    double contact_conductance = 0.0;    // W/m^2/K, heat transfer of a closed contact part
   };
 
   // the materials and interfaces as material-file text, exact to 17 digits (the restart

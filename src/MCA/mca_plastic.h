@@ -139,22 +139,27 @@ namespace MCA_NS {
     // curve), M = sigma_pl(eps_pl + d eps_pl) / sigma_eq, the deviator scaled by M in place;
     // dw = area under the curve over the increment (J/m^3). srow: the automaton's store row
     // (its eps_pl, w_pl and dw are updated); seq: the von Mises stress of the trial tensor on
-    // entry, of the returned one on return; active: the automaton may yield (in the group).
-    // Returns M (1 where elastic).
-    inline double radial_return(int t, bool active, double *st, double *srow, double &seq)
+    // entry, of the returned one on return; active: the automaton may yield (in the group);
+    // soft: the thermal softening factor f of the curve, f sigma_pl (ThermalModel, eq. 14;
+    // the return with the curve f sigma_pl is the return of seq / f with 3G / f on the curve,
+    // and at f = 1 the same arithmetic as without). Returns M (1 where elastic).
+    inline double radial_return(int t, bool active, double *st, double *srow, double &seq,
+                                double soft)
     {
       srow[S_DW] = 0.0;
       if (!plastic[t] || !active) return 1.0;
       const double epl = srow[S_EPL];
       const ResponseCurve &c = curve[t];
-      if (!(seq > c.stress(epl))) return 1.0;
-      const double depl = c.plastic_increment(seq, epl, threeG[t]);
-      const double m = c.stress(epl + depl) / seq;
+      if (!(seq > soft * c.stress(epl))) return 1.0;
+      // at the melting point (f = 0) the deviator relaxes completely, with no work on the curve
+      const double depl = soft > 0.0 ? c.plastic_increment(seq / soft, epl, threeG[t] / soft)
+                                     : seq / threeG[t];
+      const double m = soft * c.stress(epl + depl) / seq;
       const double sm = tensor_mean(st);
       for (int k = 0; k < 3; k++) st[k] = (st[k] - sm) * m + sm;
       for (int k = 3; k < 6; k++) st[k] *= m;
       seq = von_mises(st);
-      const double dw = c.work(epl, epl + depl);
+      const double dw = soft * c.work(epl, epl + depl);
       srow[S_EPL] = epl + depl;
       srow[S_DW] = dw;
       srow[S_WPL] += dw;

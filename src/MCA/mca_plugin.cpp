@@ -10,6 +10,7 @@
 #include "compute_mca_porosity.h"
 #include "fix_mca_bond.h"
 #include "fix_mca_plasticity.h"
+#include "fix_mca_thermal.h"
 #include "fix_rigid_tool.h"
 #include "pair_mca.h"
 
@@ -60,6 +61,8 @@ extern "C" void lammpsplugin_init(void *lmp, void *handle, void *regfunc)
       (void *) &creator<FixMCAPlasticity>, false);
   add(reg, lmp, handle, "fix", "mca/bond", "MCA fracture and bonding of pairs",
       (void *) &creator<FixMCABond>, false);
+  add(reg, lmp, handle, "fix", "mca/thermal", "MCA heat: conduction, dissipation heat, softening",
+      (void *) &creator<FixMCAThermal>, false);
   add(reg, lmp, handle, "fix", "rigid-tool", "MCA rigid rotating and translating tool",
       (void *) &creator<FixRigidTool>, false);
 }

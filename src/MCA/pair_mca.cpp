@@ -279,6 +279,13 @@ void PairMCA::set_type_parameters()
   const int ntypes = atom->ntypes;
   elastic.set_types(type_materials());
   contact.set_types(ntypes, type_interfaces());
+  const int n1 = ntypes + 1;
+  heat_share.assign(static_cast<size_t>(n1) * n1, 0.5);
+  for (int i = 1; i <= ntypes; i++)
+    for (int j = 1; j <= ntypes; j++) {
+      const bool ti = type_material(i).thermal(), tj = type_material(j).thermal();
+      if (ti != tj) heat_share[i * n1 + j] = ti ? 1.0 : 0.0;
+    }
   for (int i = 1; i <= ntypes; i++)
     for (int j = 1; j <= ntypes; j++) setflag[i][j] = 1;
 }
@@ -350,6 +357,7 @@ void PairMCA::init_style()
   // this)
   plastic = nullptr;
   bond = nullptr;
+  thermal = nullptr;
 
   if (packing != Packing::AUTO) {
     set_cell(packing);

@@ -3,8 +3,9 @@
    interaction of movable cellular automata (doc/pair_mca.rst,
    doc/Howto_mca.rst). The pair is the plumbing of one step (pair streams,
    passes, communication, tallies); the physics lives in the models it owns:
-   ElasticLaw (5)-(6), ContactLaw, PlasticModel (8), BondModel (9)-(12).
-   fix mca/plasticity and fix mca/bond configure and enable the last two.
+   ElasticLaw (5)-(6), ContactLaw, PlasticModel (8), BondModel (9)-(12),
+   ThermalModel (13)-(14). fix mca/plasticity, fix mca/bond and fix mca/thermal
+   configure and enable the last three.
 
    The passes of one step (compute()):
      kinematic_pass()   records (initial links, new contacts, separation), the
@@ -18,6 +19,7 @@
                         kinetics (9)-(12)                       pair_mca_staged.cpp
      finish_atoms()     dissipation, eps_eq, store              pair_mca_force.cpp
      energy_pass()      stored energy (energy steps)            pair_mca_output.cpp
+   heat_pass()        the pairs' heat flow (fix mca/thermal)   pair_mca_thermal.cpp
    What only output reads is made on demand (current_store)     pair_mca_output.cpp
    Communication, one descriptor per stage                      pair_mca_comm.cpp
 ------------------------------------------------------------------------- */
@@ -39,6 +41,7 @@ PairStyle(mca,PairMCA);
 #include "mca_material.h"
 #include "mca_plastic.h"
 #include "mca_store.h"
+#include "mca_thermal.h"
 #include "pair.h"
 
 #include <cmath>
@@ -98,6 +101,26 @@ class PairMCA : public Pair {
     plastic_groupbit = groupbit;
   }
   void enable_bonds() { bond = &bond_law; }
+  // heat (fix mca/thermal): the model (softening of the flow stress, conductances) and the
+  // automata that take part (the fix's group)
+  MCA_NS::ThermalModel &thermal_model() { return thermal_law; }
+  void enable_thermal(int groupbit)
+  {
+    thermal = &thermal_law;
+    thermal_groupbit = groupbit;
+  }
+  // this step's dissipation of each owned automaton, J per channel (MCA_NS::Dissipation),
+  // valid after the pair's compute
+  double **step_dissipation() const { return wdis; }
+  // eq. (13): the heat flow (W) into each automaton from its pairs of this step with
+  // temperatures T (owned and ghost), into q (added; with newton on the ghosts' shares are
+  // reverse-communicated); with surf (3 per automaton) also its covered face vector
+  // sum S0 w n over the pairs (w = the fraction of the face that touches: linked, or a closed
+  // contact), whose length is the automaton's free surface in a complete packing; with csum
+  // the sum of its pairs' conductances (W/K, the explicit step's stability). Collective.
+  void heat_flow(double *T, double *q, double *surf, double *csum);
+  // T to the ghosts (collective)
+  void forward_temperature(double *T) { forward(CommStage().add(T, 1)); }
   const MCA_NS::PlasticModel *plasticity() const { return plastic; }
   const MCA_NS::BondModel *bonds() const { return bond; }
   // the strain-increment tensor (eps_eq) is accumulated only while something uses it
@@ -134,7 +157,13 @@ class PairMCA : public Pair {
   MCA_NS::BondModel bond_law;
   MCA_NS::PlasticModel *plastic = nullptr;
   MCA_NS::BondModel *bond = nullptr;
+  MCA_NS::ThermalModel thermal_law;
+  MCA_NS::ThermalModel *thermal = nullptr;
   int plastic_groupbit = 0;    // the automata that may yield
+  int thermal_groupbit = 0;    // the automata that take heat
+  // per type pair (ta * (ntypes + 1) + tb) the share of a pair's dissipation that its
+  // automaton of type ta takes: 1/2, or all of it where only its material takes heat
+  std::vector<double> heat_share;
 
   class FixNeighHistory *fix_history;
   class FixDummy *fix_dummy;
@@ -297,6 +326,8 @@ class PairMCA : public Pair {
     const int *type;
     const MCA_NS::ElasticLaw *elastic;
     const MCA_NS::ContactLaw *contact;
+    const double *heat_share;    // PairMCA::heat_share, rows of ntypes + 1
+    int nt1;
     int nforced;    // a pair's force acts on the automata below this index: all with newton
                     // on, the owned ones with newton off
     double dt, face;
@@ -392,9 +423,11 @@ class PairMCA : public Pair {
                            const double *mean, const TrialVelocity<D> &tv) const;
   static void add_dissipation(const PairArrays &A, int a, int b, int channel, double w)
   {
-    A.wdis[a][channel] += 0.5 * w;
-    A.wdis[b][channel] += 0.5 * w;
+    const double fa = A.heat_share[A.type[a] * A.nt1 + A.type[b]];
+    A.wdis[a][channel] += fa * w;
+    A.wdis[b][channel] += (1.0 - fa) * w;
   }
+  template <int D> void heat_pass(const double *T, double *q, double *surf, double *csum);
   template <int D> double bond_kinetics(const ActivePair<D> &p, int count);
 };
 

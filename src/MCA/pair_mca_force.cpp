@@ -38,6 +38,8 @@ PairMCA::PairArrays PairMCA::pair_arrays() const
           atom->type,
           &elastic,
           &contact,
+          heat_share.data(),
+          atom->ntypes + 1,
           force->newton_pair ? INT_MAX : atom->nlocal,
           update->dt,
           cell.face};

@@ -109,6 +109,7 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int *type = atom->type, *mask = atom->mask;
+  const double *temperature = atom->temperature;
   const int twod = (domain->dimension == 2);
   if (plastic) plastic->begin_step(update->ntimestep);
   nhot = 0;
@@ -131,7 +132,8 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
       double *si = s[i];
       double *ti = tens[i];
       Mfac[i] = plastic
-          ? plastic->radial_return(type[i], mask[i] & plastic_groupbit, ti, si, tseq[i])
+          ? plastic->radial_return(type[i], mask[i] & plastic_groupbit, ti, si, tseq[i],
+                                   thermal ? thermal->softening(type[i], temperature[i]) : 1.0)
           : 1.0;
       smean[i] = tensor_mean(ti);    // the return keeps the mean
       lmean[i] = ligament_mean(i, smean[i]);

@@ -1,6 +1,6 @@
 // libFuzzer harness for the argument parsers of the MCA styles: pair_style mca, pair_coeff,
 // fix mca/plasticity, fix mca/bond, fix rigid-tool, compute mca/atom, compute mca/porosity,
-// compute mca/energy.
+// compute mca/energy, fix mca/thermal.
 //
 // An input is one command line: its first byte picks the command, the rest (to the first
 // newline) are its arguments. The command runs on a small 2D system (two plates and a tool,
@@ -22,6 +22,7 @@
 #include "fix.h"
 #include "fix_mca_bond.h"
 #include "fix_mca_plasticity.h"
+#include "fix_mca_thermal.h"
 #include "fix_rigid_tool.h"
 #include "force.h"
 #include "input.h"
@@ -66,6 +67,7 @@ static void register_styles()
   (*lmp->modify->fix_map)["mca/plasticity"] = &fix_creator<FixMCAPlasticity>;
   (*lmp->modify->fix_map)["mca/bond"] = &fix_creator<FixMCABond>;
   (*lmp->modify->fix_map)["rigid-tool"] = &fix_creator<FixRigidTool>;
+  (*lmp->modify->fix_map)["mca/thermal"] = &fix_creator<FixMCAThermal>;
   (*lmp->modify->compute_map)["mca/atom"] = &compute_creator<ComputeMCAAtom>;
   (*lmp->modify->compute_map)["mca/porosity"] = &compute_creator<ComputeMCAPorosity>;
   (*lmp->modify->compute_map)["mca/energy"] = &compute_creator<ComputeMCAEnergy>;
@@ -139,7 +141,7 @@ static void run_input(const uint8_t *data, size_t size)
     if (c == '$' || c == '&' || c == '#' || c == '"' || c == '\'' || c == '\0') continue;
     args += c;
   }
-  const int which = data[0] % 8;
+  const int which = data[0] % 9;
   try {
     make_system();
     lmp->input->one(which == 0 ? std::string("pair_style mca ") + args : pair_default);
@@ -150,6 +152,10 @@ static void run_input(const uint8_t *data, size_t size)
     if (which == 5) lmp->input->one("compute c all mca/atom " + args);
     if (which == 6) lmp->input->one("compute c plates mca/porosity " + args);
     if (which == 7) lmp->input->one("compute c plates mca/energy " + args);
+    if (which == 8) {
+      lmp->input->one("fix tp all property/atom temperature heatflow ghost yes");
+      lmp->input->one("fix h all mca/thermal " + args);
+    }
     lmp->input->one("fix nve all nve/sphere");
     lmp->input->one("run 0 post no");
   } catch (LAMMPSException &) {
@@ -161,9 +167,11 @@ static void run_input(const uint8_t *data, size_t size)
       require(std::isfinite(atom->f[i][d]) && std::isfinite(atom->x[i][d]));
   // what the accepted style then reports is finite (and a porosity a fraction)
   try {
-    if (which == 4) {
-      Fix *f = lmp->modify->get_fix_by_id("t");
+    if (which == 4 || which == 8) {
+      Fix *f = lmp->modify->get_fix_by_id(which == 4 ? "t" : "h");
       for (int k = 0; k < f->size_vector; k++) require(std::isfinite(f->compute_vector(k)));
+      if (which == 8)    // and every temperature
+        for (int i = 0; i < atom->nlocal; i++) require(std::isfinite(atom->temperature[i]));
     } else if (which == 5) {
       Compute *c = lmp->modify->get_compute_by_id("c");
       c->compute_peratom();
