@@ -107,7 +107,7 @@ FixMCAThermal::FixMCAThermal(LAMMPS *lmp, int narg, char **arg) :
   extvector = -1;
   extlist = new int[NVECTOR];
   for (int k = 0; k < NVECTOR; k++) extlist[k] = (k == V_MAXT || k == V_MEANT) ? 0 : 1;
-  // (the melting check's reductions: every 1000 steps and at the end of a run)
+  // (the stability and melting checks' reductions: every 1000 steps and at the end of a run)
   restart_global = 1;
   nevery = 1;
 }
@@ -121,7 +121,7 @@ FixMCAThermal::~FixMCAThermal()
 
 int FixMCAThermal::setmask()
 {
-  return END_OF_STEP;
+  return END_OF_STEP;    // (pair mca forwards the temperatures to the ghosts each step)
 }
 
 /* ---------------------------------------------------------------------- */
@@ -156,7 +156,9 @@ void FixMCAThermal::init()
                  m.conductivity > 0.0 ? "heat_capacity" : "conductivity");
   }
   pair->thermal_model().set_types(pair->type_materials(), pair->type_interfaces());
-  pair->enable_thermal(groupbit);
+  rigid.assign(ntypes + 1, 0);
+  for (int t = 1; t <= ntypes; t++) rigid[t] = pair->type_material(t).rigid ? 1 : 0;
+  pair->enable_thermal(groupbit, !boundaries.empty());
 }
 
 /* ----------------------------------------------------------------------
@@ -176,7 +178,8 @@ void FixMCAThermal::setup(int /*vflag*/)
     double Th;
     if ((mask[i] & groupbit) && is_held(i, Th)) T[i] = Th;
   }
-  conduct();
+  pair->set_conductance_table();    // (the pair's setup has found the packing)
+  check_stability();
 }
 
 bool FixMCAThermal::is_held(int i, double &T) const
@@ -190,11 +193,11 @@ bool FixMCAThermal::is_held(int i, double &T) const
 }
 
 /* ----------------------------------------------------------------------
-   the pairs' heat flow and conductance sums of the current temperatures; the explicit step
-   is stable while dt sum C <= the automaton's heat capacity
+   the explicit step is stable while dt sum C <= the automaton's heat capacity: the pairs'
+   conductance sums now (at the start of each run and every 1000 steps)
 ------------------------------------------------------------------------- */
 
-void FixMCAThermal::conduct()
+void FixMCAThermal::check_stability()
 {
   grow();
   const int nall = atom->nlocal + atom->nghost;
@@ -226,41 +229,48 @@ void FixMCAThermal::conduct()
 
 void FixMCAThermal::end_of_step()
 {
-  conduct();
   const ThermalModel &model = pair->thermal_model();
   double **w = pair->step_dissipation();
+  const double *surf = pair->step_covered_faces();
   double *T = atom->temperature;
   double *heatflow = atom->heatflow_flag ? atom->heatflow : nullptr;
   const int *mask = atom->mask, *type = atom->type;
   const double dt = update->dt;
+  const bool convect = !boundaries.empty(), hold = !held.empty();
+  // this step's tallies in registers, added to the totals once
+  double add[NTALLY] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     const int t = type[i];
     if (!(mask[i] & groupbit) || !model.is_thermal(t)) continue;
     double cold = 0.0;
     const double src = model.heat(t, w[i], on, cold);
     for (int c = 0; c < 4; c++)
-      if (on[c]) tally[H_PLAS + c] += (c == W_PLAS) ? w[i][c] - cold : w[i][c];
-    tally[H_COLD] += cold;
+      if (on[c]) add[H_PLAS + c] += (c == W_PLAS) ? w[i][c] - cold : w[i][c];
+    add[H_COLD] += cold;
     double conv = 0.0;
-    if (!boundaries.empty()) {
+    if (convect) {
       const double *s = &surf[3 * i];
       const double area = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
       for (const Boundary &b : boundaries)
         if (mask[i] & b.groupbit) conv += b.h * area * (b.T_inf - T[i]);
+      add[H_LOST] -= conv * dt;
     }
-    const double dE = (q[i] + conv) * dt + src;
-    tally[H_LOST] -= conv * dt;
+    const double dE = (pair->step_heat_flow(i) + conv) * dt + src;
     double Th;
-    if (is_held(i, Th)) {
-      tally[H_LOST] += dE;
+    if (hold && is_held(i, Th)) {
+      add[H_LOST] += dE;
       T[i] = Th;
     } else {
       T[i] += dE / model.capacity(t, pair->cell_volume(i));
-      if (pair->type_material(t).rigid) tally[H_TOOL] += dE;
+      if (rigid[t]) add[H_TOOL] += dE;
     }
     if (heatflow) heatflow[i] = dE / dt;
   }
-  if (update->ntimestep % 1000 == 0) check_melting();
+  for (int k = 0; k < NTALLY; k++) tally[k] += add[k];
+  if (update->ntimestep % 1000 == 0) {
+    check_stability();
+    check_melting();
+  }
 }
 
 void FixMCAThermal::post_run()

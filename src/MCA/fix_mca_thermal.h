@@ -48,19 +48,20 @@ class FixMCAThermal : public Fix {
   };
   std::vector<Boundary> boundaries;
   std::vector<Held> held;
-  int on[4];      // the dissipation channels that heat (MCA_NS::Dissipation)
-  int started;    // T0 applied (kept in the restart file)
-  int warned;     // the melting warning was given
+  std::vector<int> rigid;    // per type: the tool's material
+  int on[4];                 // the dissipation channels that heat (MCA_NS::Dissipation)
+  int started;               // T0 applied (kept in the restart file)
+  int warned;                // the melting warning was given
 
   // this rank's heat tallies (J) since the start; rank 0 holds the restart file's totals
   enum { H_PLAS, H_FRIC, H_FRAC, H_VISC, H_COLD, H_LOST, H_TOOL, NTALLY };
   double tally[NTALLY];
 
   int nmax;
-  double *q, *surf, *csum;    // pairs' heat flow (W), covered face vector (3 each), conductance
+  double *q, *surf, *csum;    // the stability check's heat flow, face vectors, conductance sums
 
   void grow();
-  void conduct();
+  void check_stability();
   bool is_held(int i, double &T) const;
   bigint molten() const;
   void check_melting();

@@ -85,6 +85,8 @@ namespace MCA_NS {
               pair_law(twoG[ta], twoG[tb], 2.0 * maxrad[ta], 2.0 * maxrad[tb]);
     }
 
+    bool uniform() const { return uniform_radius; }
+
     // the coefficients of the pair law of a pair (table or from the radii)
     PairLaw law(int ta, int tb, double ra, double rb) const
     {

@@ -51,6 +51,38 @@ namespace MCA_NS {
         if (type_ifc[k]) hc[k] = type_ifc[k]->contact_conductance;
     }
 
+    // When every type has one radius (maxrad, per type), the conductances' coefficients of each
+    // type pair are a table (the same values as conductance(), no division per pair and step);
+    // face: S0 / (ra + rb)^2 of the packing
+    void set_table(bool uniform, const double *maxrad, double face)
+    {
+      const size_t n = thermal.size();
+      uniform_radius = uniform;
+      clink.assign(n * n, 0.0);
+      ccontact.assign(n * n, 0.0);
+      if (!uniform) return;
+      for (size_t ta = 1; ta < n; ta++)
+        for (size_t tb = 1; tb < n; tb++) {
+          if (!thermal[ta] || !thermal[tb]) continue;
+          const double ra = maxrad[ta], rb = maxrad[tb], S0 = face * (ra + rb) * (ra + rb);
+          clink[ta * n + tb] = conductance(ta, tb, S0, ra, rb, 1.0, 0.0);
+          ccontact[ta * n + tb] = conductance(ta, tb, S0, ra, rb, 0.0, -1.0);
+        }
+    }
+
+    // eq. (13) of a pair of automata of types ta, tb and radii ra, rb with the link fraction k
+    // and normal stress sigma (0 where either type takes no heat); face as in set_table
+    double pair_conductance(int ta, int tb, double ra, double rb, double face, double k,
+                            double sigma) const
+    {
+      if (uniform_radius) {
+        const size_t t = static_cast<size_t>(ta) * thermal.size() + tb;
+        return k * clink[t] + (k < 1.0 && sigma < 0.0 ? (1.0 - k) * ccontact[t] : 0.0);
+      }
+      if (!thermal[ta] || !thermal[tb]) return 0.0;
+      return conductance(ta, tb, face * (ra + rb) * (ra + rb), ra, rb, k, sigma);
+    }
+
     bool is_thermal(int t) const { return thermal[t] != 0; }
     bool any_softening() const
     {
@@ -105,8 +137,10 @@ namespace MCA_NS {
 
    private:
     int stride = 0;
+    bool uniform_radius = false;
     std::vector<int> thermal, soft;
     std::vector<double> inv_kappa, rho_c, beta, T_ref, inv_range, jc_m, hc;
+    std::vector<double> clink, ccontact;    // set_table: per type pair
   };
 
 }    // namespace MCA_NS

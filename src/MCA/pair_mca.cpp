@@ -88,6 +88,7 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
   de = stress = counts = nullptr;
   dtheta = emean = lmean = invvol = Mfac = smean = nullptr;
   wdis = nullptr;
+  hq = hsurf = nullptr;
   lig = nullptr;
   tens = nullptr;
   depsv = dwv = tseq = nullptr;
@@ -131,6 +132,8 @@ void PairMCA::destroy_scratch()
   memory->destroy(lig);
   memory->destroy(lmean);
   memory->destroy(wdis);
+  memory->destroy(hq);
+  memory->destroy(hsurf);
   memory->destroy(invvol);
   memory->destroy(Mfac);
   memory->destroy(smean);
@@ -551,6 +554,8 @@ void PairMCA::grow_scratch()
   memory->create(lig, nmax, "pair:mca:lig");
   memory->create(lmean, nmax, "pair:mca:lmean");
   memory->create(wdis, nmax, NDISSIPATION, "pair:mca:wdis");
+  memory->create(hq, 2 * nmax, "pair:mca:hq");
+  memory->create(hsurf, 3 * nmax, "pair:mca:hsurf");
   memory->create(invvol, nmax, "pair:mca:invvol");
   memory->create(Mfac, nmax, "pair:mca:M");
   memory->create(smean, nmax, "pair:mca:smean");
@@ -748,12 +753,12 @@ void *PairMCA::extract(const char *str, int &dim)
 
 double PairMCA::memory_usage()
 {
-  // per-automaton scratch: de, stress, tens (6 each), counts (4), wdis (4), lig, dtheta, emean, lmean,
-  // invvol, Mfac, smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their
+  // per-automaton scratch: de, stress, tens (6 each), counts (4), wdis (4), hq and hsurf (5),
+  // lig, dtheta, emean, lmean, invvol, Mfac, smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their
   // contact-point velocities and (3D) twists, and (staged step) their automata and the list
   // of the partly linked ones
   const double atoms =
-      static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 4 + 10) * sizeof(double) + sizeof(char));
+      static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 4 + 5 + 10) * sizeof(double) + sizeof(char));
   const double pairs = static_cast<double>(pair_h.capacity()) * sizeof(double *) +
       static_cast<double>(geometry2.capacity()) * sizeof(PairGeometry<2>) +
       static_cast<double>(geometry3.capacity()) * sizeof(PairGeometry<3>) +

@@ -104,16 +104,26 @@ class PairMCA : public Pair {
   // heat (fix mca/thermal): the model (softening of the flow stress, conductances) and the
   // automata that take part (the fix's group)
   MCA_NS::ThermalModel &thermal_model() { return thermal_law; }
-  void enable_thermal(int groupbit)
+  // the conductance table of the packing (once the packing is known: the fix's setup)
+  void set_conductance_table() { thermal_law.set_table(elastic.uniform(), maxrad, cell.face); }
+  // surface: the fix wants each automaton's covered face vector too (convection)
+  void enable_thermal(int groupbit, bool surface)
   {
     thermal = &thermal_law;
     thermal_groupbit = groupbit;
+    heat_surface = surface ? 1 : 0;
   }
   // this step's dissipation of each owned automaton, J per channel (MCA_NS::Dissipation),
   // valid after the pair's compute
   double **step_dissipation() const { return wdis; }
-  // eq. (13): the heat flow (W) into each automaton from its pairs of this step with
-  // temperatures T (owned and ghost), into q (added; with newton on the ghosts' shares are
+  // With fix mca/thermal, after a real step's compute, per owned automaton: the heat flow
+  // (W) from its pairs (eq. 13, the temperatures as the step began, the pairs' state of the
+  // step's trial pass), and (enable_thermal with surface) its covered face vector (3 each,
+  // heat_pass)
+  double step_heat_flow(int i) const { return hq[2 * i + 1]; }
+  const double *step_covered_faces() const { return hsurf; }
+  // eq. (13) with temperatures T (owned and ghost), the pairs' current state: the heat flow
+  // (W) into each automaton, added into q (with newton on the ghosts' shares are
   // reverse-communicated); with surf (3 per automaton) also its covered face vector
   // sum S0 w n over the pairs (w = the fraction of the face that touches: linked, or a closed
   // contact), whose length is the automaton's free surface in a complete packing; with csum
@@ -161,6 +171,7 @@ class PairMCA : public Pair {
   MCA_NS::ThermalModel *thermal = nullptr;
   int plastic_groupbit = 0;    // the automata that may yield
   int thermal_groupbit = 0;    // the automata that take heat
+  int heat_surface = 0;        // the covered face vectors are wanted (convection)
   // per type pair (ta * (ntypes + 1) + tb) the share of a pair's dissipation that its
   // automaton of type ta takes: 1/2, or all of it where only its material takes heat
   std::vector<double> heat_share;
@@ -182,6 +193,8 @@ class PairMCA : public Pair {
                             // (the contact part of a stretched pair; ligament_fraction)
   double *lmean;            // ligament mean stress of the trial tensor (staged step)
   double **wdis;            // this step's dissipation of the pairs, per channel (Dissipation), J
+  double *hq, *hsurf;       // fix mca/thermal: rows of {T, this step's heat flow of the pairs
+                            // (W)} (one cache line for both), covered face vector (3 each)
   double *invvol;           // 1 / Omega of each owned automaton
   double *Mfac;             // plastic correction factor sigma_pl / sigma_eq (1 = elastic)
   double *smean;            // trial mean stress of each automaton (plastic correction)
@@ -421,6 +434,21 @@ class PairMCA : public Pair {
   template <int D>
   double modification_work(const PairArrays &A, const ActivePair<D> &p, const double *h0,
                            const double *mean, const TrialVelocity<D> &tv) const;
+  // the arrays of the pairs' conduction (eq. 13) and where it goes: q, surf, csum as in
+  // heat_flow (surf, csum may be null)
+  // (T and q have the stride ts: 2 in the rows hq, else 1)
+  struct HeatArrays {
+    const double *T;
+    double *q, *surf, *csum;
+    int ts;
+    const int *type, *mask;
+    const double *radius;
+    const MCA_NS::ThermalModel *model;
+    int groupbit, nforced;    // groupbit 0: all automata (no mask test)
+    double face;
+  };
+  HeatArrays heat_arrays(const double *T, double *q, int ts, double *surf, double *csum) const;
+  template <int D> static void conduct_pair(const HeatArrays &H, const ActivePair<D> &p);
   static void add_dissipation(const PairArrays &A, int a, int b, int channel, double w)
   {
     const double fa = A.heat_share[A.type[a] * A.nt1 + A.type[b]];

@@ -149,10 +149,14 @@ MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool strain, bool dis
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   const PairStreams<D> ap = pairs<D>();
   const TrialVelocity<D> *tvs = trial_vt<D>().data();
+  // fix mca/thermal: the pairs' conduction here, where their records are in cache
+  const bool heat = dissipate && thermal;
+  const HeatArrays H = heat_arrays(hq, hq + 1, 2, heat_surface ? hsurf : nullptr, nullptr);
   for (size_t k = k0; k < k1; k++) {
     const ActivePair<D> p = ap[k];
     double n[3], qa, qb, F[3];
     record_force<D>(A, p, p.h[H_KLINK] < 1.0 ? tvs[k].v : zero, n, qa, qb, F);
+    if (heat) conduct_pair<D>(H, p);
     if (viscous && p.h[H_KLINK] < 1.0) {
       const double visc = contact.viscosity(A.type[p.a], A.type[p.b]);
       const double r0 = A.radius[p.a] + A.radius[p.b];
@@ -204,8 +208,11 @@ MCA_HOT_LOOP void PairMCA::finish_atoms(bool update_state, bool first_links, boo
   // in the staged step de was completed (reverse-communicated) before the return; neither
   // step makes the final tensor (current_store makes it on demand: only output reads it)
   if (force->newton_pair)
-    reverse(
-        CommStage().add_if(strain_wanted && !staged, flat(de), 6).add(flat(wdis), NDISSIPATION));
+    reverse(CommStage()
+                .add_if(strain_wanted && !staged, flat(de), 6)
+                .add(flat(wdis), NDISSIPATION)
+                .add_if(thermal && update_state, hq, 2)    // (the T copies are scratch)
+                .add_if(thermal && update_state && heat_surface, hsurf, 3));
   const Rows<NSTORE> s(fix_store->astore);
   const Rows<NDISSIPATION> tally(fix_tally->astore);
   const Rows<3> x(atom->x), f(atom->f), torque(atom->torque);

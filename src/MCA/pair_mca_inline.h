@@ -196,6 +196,41 @@ inline double PairMCA::modification_work(const PairArrays &A, const ActivePair<D
       A.elastic->pair_energy<D>(h, law, S0, ta, tb, ma, mb) - 0.5 * S0 * w;
 }
 
+/* ----------------------------------------------------------------------
+   eq. (13) for one pair: between two automata that take heat (in the group, of a thermal
+   material) it conducts C (T_b - T_a) from b to a, into the automata below H.nforced (the
+   owned ones with newton off, where the pair is on both ranks); its covered face vector
+   (H.surf) for any pair, its conductance into H.csum
+------------------------------------------------------------------------- */
+
+template <int D>
+MCA_ALWAYS_INLINE void PairMCA::conduct_pair(const HeatArrays &H, const ActivePair<D> &p)
+{
+  using namespace MCA_NS;
+  const int a = p.a, b = p.b, ta = H.type[a], tb = H.type[b];
+  const double ra = H.radius[a], rb = H.radius[b];
+  const double klink = p.h[H_KLINK], sigma = p.h[H_SIGMA];
+  if (H.surf) {
+    const double S0 = H.face * (ra + rb) * (ra + rb);
+    const double w = S0 * (klink + (klink < 1.0 && sigma < 0.0 ? 1.0 - klink : 0.0));
+    for (int d = 0; d < D; d++) {
+      if (a < H.nforced) H.surf[3 * a + d] += w * p.n[d];
+      if (b < H.nforced) H.surf[3 * b + d] -= w * p.n[d];
+    }
+  }
+  if (H.groupbit && (!(H.mask[a] & H.groupbit) || !(H.mask[b] & H.groupbit))) return;
+  const double c = H.model->pair_conductance(ta, tb, ra, rb, H.face, klink, sigma);
+  const double flow = c * (H.T[H.ts * b] - H.T[H.ts * a]);
+  if (a < H.nforced) {
+    H.q[H.ts * a] += flow;
+    if (H.csum) H.csum[a] += c;
+  }
+  if (b < H.nforced) {
+    H.q[H.ts * b] -= flow;
+    if (H.csum) H.csum[b] += c;
+  }
+}
+
 namespace MCA_NS {
 
   // the tensor (7) of an owned automaton of type t from its summed face moments m into its

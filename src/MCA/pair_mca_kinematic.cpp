@@ -38,6 +38,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
 
   for (int i = 0; i < nall; i++) dtheta[i] = 0.0;
   if (nall) std::fill_n(wdis[0], static_cast<size_t>(NDISSIPATION) * nall, 0.0);
+  if (thermal && heat_surface) std::fill_n(hsurf, 3 * static_cast<size_t>(nall), 0.0);
   // the pair streams are written in place (no push_back: building a record on the stack
   // and copying it stalled on store forwarding); they only grow, so there is no allocation
   // in steady state
@@ -140,7 +141,13 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   // rigid tool's automata have no mean-stress term)
   if (update_state)
     for (int i = 0; i < atom->nlocal; i++) dtheta[i] *= rigid[type[i]] ? 0.0 : invvol[i];
-  forward(CommStage().add(dtheta, 1));
+  // with fix mca/thermal the temperatures go to the ghosts in the same stage
+  forward(CommStage().add(dtheta, 1).add_if(thermal != nullptr, atom->temperature, 1));
+  if (thermal)    // the temperatures beside the heat flow of this step's pairs
+    for (int i = 0; i < nall; i++) {
+      hq[2 * i] = atom->temperature[i];
+      hq[2 * i + 1] = 0.0;
+    }
 }
 
 /* ----------------------------------------------------------------------
