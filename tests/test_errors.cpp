@@ -325,9 +325,11 @@ TEST(BadInput, fix_mca_thermal)
                "fixed T (K) 0 out of range (valid: > 0)");
   EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal plastic maybe\n",
                "Fix mca/thermal: plastic maybe unknown (valid: yes no)");
+  EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal softening 1\n",
+               "Fix mca/thermal: softening 1 unknown (valid: yes no)");
   EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal radiation yes\n",
                "Fix mca/thermal: unknown keyword radiation",
-               "valid: T0 boundary fixed plastic friction fracture viscous");
+               "valid: T0 boundary fixed plastic friction fracture viscous softening");
   EXPECT_ERROR(good_block + prop + pair + "fix t all mca/thermal\nfix u all mca/thermal\n" +
                    run_deck,
                "Fix mca/thermal: only one such fix");

@@ -9,7 +9,7 @@ fsw_runs.csv (every run), porosity_vs_ratio.png next to the paper's values, and 
 run's weld pictures in <outdir>/ratio_<r>[_s<seed>]/.
 
   PYTHONPATH=build/python python3 examples/fsw/sweep.py [--jobs 2] [--quick] [--d 0.25e-3]
-      [--ms 100] [--travel 9e-3] [--ratios 38,19,9.5] [--thermal] [--replicas N]
+      [--ms 100] [--travel 9e-3] [--ratios 38,19,9.5] [--thermal [--no-softening]] [--replicas N]
       [--outdir fsw_sweep]
   mpirun -np 2 python3 examples/fsw/sweep.py --mpi     (with python3-mpi4py: each regime on
                                                         all ranks, one after the other)
@@ -47,7 +47,7 @@ def run_regime(ratio, args, comm=None, seed=0):
     if args.travel:
         cmd += ["-var", "travel", repr(args.travel)]
     if args.thermal:
-        cmd += ["-var", "thermal", "1"]
+        cmd += ["-var", "thermal", "1", "-var", "soften", "0" if args.no_softening else "1"]
     if seed:
         cmd += ["-var", "seed", str(seed)]
     t0 = time.time()
@@ -243,6 +243,8 @@ def main():
     ap.add_argument("--travel", type=float, default=None, help="tool travel (m)")
     ap.add_argument("--ms", type=float, default=100.0, help="mass scaling factor")
     ap.add_argument("--thermal", action="store_true", help="with heat (in.fsw -var thermal 1)")
+    ap.add_argument("--no-softening", action="store_true",
+                    help="with --thermal: no Johnson-Cook softening (in.fsw -var soften 0)")
     ap.add_argument("--replicas", type=int, default=1,
                     help="runs per regime, each perturbed by its seed (in.fsw -var seed)")
     ap.add_argument("--outdir", default="fsw_sweep")

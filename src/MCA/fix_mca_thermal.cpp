@@ -45,8 +45,8 @@ double positive(const char *file, int line, const std::string &word, const std::
 /* ---------------------------------------------------------------------- */
 
 FixMCAThermal::FixMCAThermal(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), pair(nullptr), T0(293.15), started(0), warned(0), nmax(0), q(nullptr),
-    surf(nullptr), csum(nullptr)
+    Fix(lmp, narg, arg), pair(nullptr), T0(293.15), started(0), warned(0), soften(1), nmax(0),
+    q(nullptr), surf(nullptr), csum(nullptr)
 {
   for (int &c : on) c = 1;
   for (double &t : tally) t = 0.0;
@@ -87,6 +87,13 @@ FixMCAThermal::FixMCAThermal(LAMMPS *lmp, int narg, char **arg) :
       h.T = positive(FLERR, arg[iarg + 2], "fixed T (K)", false, lmp);
       held.push_back(h);
       iarg += 3;
+    } else if (key == "softening") {
+      need(1, key);
+      const std::string val = arg[iarg + 1];
+      if (val != "yes" && val != "no")
+        error->all(FLERR, "Fix mca/thermal: softening {} unknown (valid: yes no)", val);
+      soften = (val == "yes") ? 1 : 0;
+      iarg += 2;
     } else if (c >= 0) {
       need(1, key);
       const std::string val = arg[iarg + 1];
@@ -97,7 +104,7 @@ FixMCAThermal::FixMCAThermal(LAMMPS *lmp, int narg, char **arg) :
     } else {
       error->all(FLERR,
                  "Fix mca/thermal: unknown keyword {} (valid: T0 boundary fixed plastic friction "
-                 "fracture viscous)",
+                 "fracture viscous softening)",
                  key);
     }
   }
@@ -155,7 +162,7 @@ void FixMCAThermal::init()
                  m.name, t, group->names[igroup],
                  m.conductivity > 0.0 ? "heat_capacity" : "conductivity");
   }
-  pair->thermal_model().set_types(pair->type_materials(), pair->type_interfaces());
+  pair->thermal_model().set_types(pair->type_materials(), pair->type_interfaces(), soften);
   rigid.assign(ntypes + 1, 0);
   for (int t = 1; t <= ntypes; t++) rigid[t] = pair->type_material(t).rigid ? 1 : 0;
   pair->enable_thermal(groupbit, !boundaries.empty());

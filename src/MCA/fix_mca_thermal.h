@@ -52,6 +52,7 @@ class FixMCAThermal : public Fix {
   int on[4];                 // the dissipation channels that heat (MCA_NS::Dissipation)
   int started;               // T0 applied (kept in the restart file)
   int warned;                // the melting warning was given
+  int soften;                // the materials' Johnson-Cook softening applies (keyword softening)
 
   // this rank's heat tallies (J) since the start; rank 0 holds the restart file's totals
   enum { H_PLAS, H_FRIC, H_FRAC, H_VISC, H_COLD, H_LOST, H_TOOL, NTALLY };

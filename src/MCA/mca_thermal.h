@@ -20,9 +20,9 @@ namespace MCA_NS {
   class ThermalModel {
    public:
     // per type (index 1..ntypes) the material, per type pair (ta * (ntypes + 1) + tb) the
-    // interface (or null)
+    // interface (or null); soften: the materials' Johnson-Cook softening applies
     void set_types(const std::vector<const Material *> &type_mat,
-                   const std::vector<const Interface *> &type_ifc)
+                   const std::vector<const Interface *> &type_ifc, bool soften)
     {
       const size_t n = type_mat.size();
       stride = static_cast<int>(n);
@@ -34,6 +34,7 @@ namespace MCA_NS {
       T_ref.assign(n, 0.0);
       inv_range.assign(n, 0.0);
       jc_m.assign(n, 0.0);
+      T_melt.assign(n, 0.0);
       for (size_t t = 1; t < n; t++) {
         const Material &m = *type_mat[t];
         thermal[t] = m.thermal() ? 1 : 0;
@@ -41,10 +42,11 @@ namespace MCA_NS {
         inv_kappa[t] = 1.0 / m.conductivity;
         rho_c[t] = m.density * m.heat_capacity;
         beta[t] = m.taylor_quinney;
-        soft[t] = m.softens() ? 1 : 0;
+        soft[t] = (soften && m.softens()) ? 1 : 0;
         T_ref[t] = m.T_ref;
-        inv_range[t] = soft[t] ? 1.0 / (m.T_melt - m.T_ref) : 0.0;
+        inv_range[t] = m.softens() ? 1.0 / (m.T_melt - m.T_ref) : 0.0;
         jc_m[t] = m.jc_m;
+        T_melt[t] = m.softens() ? m.T_melt : 0.0;
       }
       hc.assign(n * n, 0.0);
       for (size_t k = 0; k < type_ifc.size() && k < n * n; k++)
@@ -121,8 +123,8 @@ namespace MCA_NS {
           (on[W_VISC] ? w[W_VISC] : 0.0);
     }
 
-    // the melting temperature of type t (K), 0 without softening
-    double melting(int t) const { return soft[t] ? T_ref[t] + 1.0 / inv_range[t] : 0.0; }
+    // the melting temperature of type t (K), 0 where the material has none
+    double melting(int t) const { return T_melt[t]; }
 
     // eq. (14), the Johnson-Cook factor of the flow stress at temperature T:
     // 1 - T*^m, T* = (T - T_ref) / (T_melt - T_ref) clamped to [0, 1]; 1 without softening
@@ -139,7 +141,7 @@ namespace MCA_NS {
     int stride = 0;
     bool uniform_radius = false;
     std::vector<int> thermal, soft;
-    std::vector<double> inv_kappa, rho_c, beta, T_ref, inv_range, jc_m, hc;
+    std::vector<double> inv_kappa, rho_c, beta, T_ref, inv_range, jc_m, T_melt, hc;
     std::vector<double> clink, ccontact;    // set_table: per type pair
   };
 
