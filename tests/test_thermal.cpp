@@ -248,3 +248,35 @@ TEST(Heat, convection_balances)
   EXPECT_GT(lost, 0.0);
   EXPECT_NEAR(lost + content, 0.0, 1.0e-9 * lost);
 }
+
+// Heat without softening leaves the mechanics alone: a yielding block of a softening material
+// (ALJC at 650 K, where softening halves its flow stress), with fix mca/thermal softening no,
+// moves bitwise as the same block without the fix (and with softening it does not).
+TEST(Heat, without_softening_the_mechanics_is_unchanged)
+{
+  std::vector<double> x[3];
+  const char *fix[3] = {"", "fix th all mca/thermal softening no\n", "fix th all mca/thermal\n"};
+  for (int with_heat = 0; with_heat < 3; with_heat++) {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd(hex_block_2d(12, 25, D) +
+            "fix tp all property/atom temperature heatflow ghost yes\nset group all temperature "
+            "650\nneighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
+            thermal_file() +
+            " ALJC ALJC\nfix plast all mca/plasticity\nfix 1 all nve/sphere\nfix 2 all "
+            "enforce2d\ntimestep 1.0e-8\nvariable yc equal 0.5*(bound(all,ymin)+bound(all,ymax))\n"
+            "variable vy atom 4000.0*(y-${yc})\nvelocity all set NULL v_vy NULL units box\n" +
+            fix[with_heat] + "run 2000");
+    x[with_heat] = sim.gather("x", 3);
+    if (with_heat == 1) {
+      std::printf("[ no softening ] plastic heat %.5g J, max T %.6g K\n", sim.eval("f_th[1]"),
+                  sim.eval("f_th[8]"));
+      EXPECT_GT(sim.eval("f_th[1]"), 0.0);
+    }
+  }
+  ASSERT_EQ(x[0].size(), x[1].size());
+  for (size_t k = 0; k < x[0].size(); k++) ASSERT_EQ(x[0][k], x[1][k]) << "coordinate " << k;
+  double moved = 0.0;
+  for (size_t k = 0; k < x[0].size(); k++) moved = std::max(moved, std::fabs(x[2][k] - x[0][k]));
+  std::printf("[ no softening ] with softening the block differs by up to %.3g m\n", moved);
+  EXPECT_GT(moved, 1.0e-9);
+}
