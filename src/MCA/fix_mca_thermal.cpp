@@ -121,6 +121,7 @@ FixMCAThermal::FixMCAThermal(LAMMPS *lmp, int narg, char **arg) :
 
 FixMCAThermal::~FixMCAThermal()
 {
+  delete[] extlist;
   memory->destroy(q);
   memory->destroy(surf);
   memory->destroy(csum);
