@@ -86,12 +86,6 @@ namespace MCA_NS {
     }
 
     bool is_thermal(int t) const { return thermal[t] != 0; }
-    bool any_softening() const
-    {
-      for (int s : soft)
-        if (s) return true;
-      return false;
-    }
 
     // eq. (13), the conductance (W/K) of a pair whose linked part is the fraction k of its
     // face S0: the linked part conducts through the two half-cells in series (their radii
