@@ -435,6 +435,68 @@ TEST(ParallelFSW, quick_deck_link_counts_and_positions)
     }
 }
 
+// a tilted tool with a motion program (fix rigid-tool: variables of time) plunging and
+// turning into a 3D plate that spans the ranks: 1, 2 and 4 ranks, newton on and off, give the
+// same positions within round-off and the same axial force and spindle torque
+TEST(ParallelTool, tilted_program_plunge)
+{
+  auto run = [&](int n, State &st, double *loads, bool newton = true) {
+    on_ranks(n, [&](MPI_Comm comm) {
+      Sim sim(comm);
+      sim.cmd("newton " + std::string(newton ? "on" : "off") + "\n" +
+              fcc_block_3d(6, 6, 6, D, "s s s") +
+              "variable xc equal 0.5*(bound(all,xmin)+bound(all,xmax))\n"
+              "variable yc equal 0.5*(bound(all,ymin)+bound(all,ymax))\n"
+              "variable zt equal bound(all,zmax)\n");
+      const double xc = sim.eval("v_xc"), yc = sim.eval("v_yc"), zt = sim.eval("v_zt");
+      sim.cmd("region rt cylinder z " + num(xc) + " " + num(yc) + " " + num(2.1 * D) + " " +
+              num(zt - 0.8 * D) + " INF units box\nset region rt type 2\nregion gap cylinder z " +
+              num(xc) + " " + num(yc) + " " + num(3.5 * D) + " " + num(zt - 1.5 * D) + " " +
+              num(zt - 0.8 * D) +
+              " units box\ndelete_atoms region gap\nreset_atoms id sort yes\ngroup tool type 2\n"
+              "group plate type 1\n"
+              "neighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
+              "pair_style mca\npair_coeff * * " +
+              repo_dir() +
+              "/potentials/duralumin.mca D16T Tool\nfix nve plate nve/sphere\n"
+              "variable vz equal -30.0*(time<1.6e-5)\nvariable vx equal 5.0*(time>=1.6e-5)\n"
+              "variable wz equal 3000.0*(time/4.0e-6)*(time<4.0e-6)+3000.0*(time>=4.0e-6)\n"
+              "fix t tool rigid-tool center " +
+              num(xc) + " " + num(yc) + " " + num(zt - 0.35 * D) +
+              " vel v_vx 0 v_vz omega 0 0 v_wz tilt -3 0 1 0\n"
+              "timestep 2.0e-8\nthermo 100000\nthermo_modify lost error\nrun 1000");
+      st.x = sim.gather("x", 3);
+      loads[0] = sim.eval("f_t[12]");
+      loads[1] = sim.eval("f_t[13]");
+      loads[2] = sim.eval("f_t[8]");
+    });
+  };
+  State ref;
+  double lref[3];
+  run(1, ref, lref);
+  if (world_rank() == 0) {
+    std::printf("[ tool program np 1 ] axial force %.6g N, spindle torque %.6g N m, work %.6g J\n",
+                lref[0], lref[1], lref[2]);
+    EXPECT_GT(std::fabs(lref[0]), 1.0);    // the tool is in contact with the plate
+  }
+  for (int n : {1, 2, 4})
+    for (bool newton : {true, false}) {
+      if (n > world_size() || (n == 1 && newton)) continue;
+      State got;
+      double l[3];
+      run(n, got, l, newton);
+      if (world_rank() != 0) continue;
+      double dx = 0.0;
+      for (size_t k = 0; k < ref.x.size(); k++) dx = std::max(dx, std::fabs(ref.x[k] - got.x[k]));
+      std::printf("[ tool program np %d newton %s ] axial force %.6g N, spindle torque %.6g N m; "
+                  "max |dx| vs np 1 newton on %.2e m\n",
+                  n, newton ? "on" : "off", l[0], l[1], dx);
+      EXPECT_LT(dx, 1.0e-12);
+      for (int k = 0; k < 3; k++)
+        EXPECT_NEAR(l[k], lref[k], 1.0e-6 * std::fabs(lref[k]) + 1.0e-12) << "np " << n;
+    }
+}
+
 // Automata that cross rank boundaries many times: a linked 2D block flying diagonally through
 // a periodic box, ten boundary crossings per automaton on a 2 x 2 rank grid. None is lost
 // (thermo_modify lost error), every link survives the migrations, the block moves rigidly

@@ -1,5 +1,6 @@
 // fix rigid-tool (doc/Howto_mca.rst) and compute mca/porosity (doc/Howto_mca.rst): exact rigid
-// kinematics (with ramp, 2D and 3D, 1e6 steps without drift), the tool's force and torque
+// kinematics (with ramp, 2D and 3D, 1e6 steps without drift; motion programs of variables;
+// tilt), the tool's force and torque
 // against the reaction on the plate (Newton's third law and angular momentum), power and
 // work, restart; porosity of known configurations and the crack content of a joint.
 #include "mca_test.h"
@@ -220,6 +221,177 @@ TEST(RigidTool, restart_equals_continuous_run)
   EXPECT_LT(wc, 0.0);
 }
 
+// A motion program (rates as equal-style variables of time): plunge at 0.5 m/s for 200
+// steps, dwell, traverse at 1.5 m/s from step 400, retract from step 800; the spindle ramped
+// linearly over 300 steps about a fixed tilted axis. The midpoint rule integrates this
+// piecewise linear program exactly: positions against the closed form.
+namespace {
+const char *PROGRAM =
+    "variable vx equal 1.5*(time>=4.0e-5)\n"
+    "variable vz equal -0.5*(time<2.0e-5)+0.5*(time>=8.0e-5)\n"
+    "variable f equal (time/3.0e-5)*(time<3.0e-5)+(time>=3.0e-5)\n"
+    "variable wx equal 1200.0*v_f\nvariable wy equal -700.0*v_f\nvariable wz equal 5000.0*v_f\n";
+
+// the program's closed form at t: centre displacement and rotation angle about w / |w|
+void program_closed_form(double t, double *dc, double &angle)
+{
+  dc[0] = 1.5 * std::max(0.0, t - 4.0e-5);
+  dc[1] = 0.0;
+  dc[2] = -0.5 * std::min(t, 2.0e-5) + 0.5 * std::max(0.0, t - 8.0e-5);
+  const double T = 3.0e-5, F = (t < T) ? 0.5 * t * t / T : t - 0.5 * T;
+  angle = std::sqrt(1200.0 * 1200.0 + 700.0 * 700.0 + 5000.0 * 5000.0) * F;
+}
+
+// rotation of r by angle a about the unit axis u (Rodrigues)
+void rodrigues(const double *u, double a, const double *r, double *out)
+{
+  const double c = std::cos(a), s = std::sin(a);
+  const double ud = u[0] * r[0] + u[1] * r[1] + u[2] * r[2];
+  const double uxr[3] = {u[1] * r[2] - u[2] * r[1], u[2] * r[0] - u[0] * r[2],
+                         u[0] * r[1] - u[1] * r[0]};
+  for (int k = 0; k < 3; k++) out[k] = r[k] * c + uxr[k] * s + u[k] * ud * (1 - c);
+}
+}    // namespace
+
+TEST(RigidTool, motion_program_against_the_closed_form)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(tool_only(3, 3.2 * D));
+  const std::vector<double> x0 = sim.gather("x", 3);
+  const double c0[3] = {0.2 * D, -0.1 * D, 0.3 * D};
+  const double wn = std::sqrt(1200.0 * 1200.0 + 700.0 * 700.0 + 5000.0 * 5000.0);
+  const double u[3] = {1200.0 / wn, -700.0 / wn, 5000.0 / wn};
+  sim.cmd(std::string(PROGRAM) + "fix t all rigid-tool center " + num(c0[0]) + " " + num(c0[1]) +
+          " " + num(c0[2]) + " vel v_vx 0 v_vz omega v_wx v_wy v_wz\nthermo 100000");
+  double worst = 0.0, worst_c = 0.0;
+  for (int n : {150, 350, 650, 1000}) {
+    sim.cmd("run " + std::to_string(n - static_cast<int>(sim.eval("step"))));
+    const std::vector<double> x = sim.gather("x", 3), v = sim.gather("v", 3),
+                              om = sim.gather("omega", 3);
+    const double t = n * 1.0e-7;
+    double dc[3], angle;
+    program_closed_form(t, dc, angle);
+    // the rates at t (the physical velocity output reads)
+    const double f = std::min(t / 3.0e-5, 1.0);
+    const double V[3] = {t >= 4.0e-5 ? 1.5 : 0.0, 0.0,
+                         t < 2.0e-5 ? -0.5 : (t >= 8.0e-5 ? 0.5 : 0.0)};
+    for (size_t i = 0; i < x0.size() / 3; i++) {
+      const double r0[3] = {x0[3 * i] - c0[0], x0[3 * i + 1] - c0[1], x0[3 * i + 2] - c0[2]};
+      double r[3];
+      rodrigues(u, angle, r0, r);
+      for (int k = 0; k < 3; k++) {
+        worst = std::max(worst, std::fabs(x[3 * i + k] - (c0[k] + dc[k] + r[k])));
+        EXPECT_NEAR(om[3 * i + k], f * wn * u[k], 1e-9);
+      }
+      const double wxr[3] = {f * wn * (u[1] * r[2] - u[2] * r[1]),
+                             f * wn * (u[2] * r[0] - u[0] * r[2]),
+                             f * wn * (u[0] * r[1] - u[1] * r[0])};
+      for (int k = 0; k < 3; k++) EXPECT_NEAR(v[3 * i + k], V[k] + wxr[k], 1e-9);
+    }
+    for (int k = 0; k < 3; k++)
+      worst_c = std::max(worst_c,
+                         std::fabs(sim.eval("f_t[" + std::to_string(9 + k) + "]") - c0[k] - dc[k]));
+  }
+  std::printf("[ tool program ] plunge, dwell, traverse, retract, ramped spin over 1000 steps: "
+              "max |x - closed form| %.2e m, centre %.2e m\n",
+              worst, worst_c);
+  EXPECT_LT(worst, 1.0e-15);
+  EXPECT_LT(worst_c, 1.0e-15);
+}
+
+// tilt: the tool turned by 5 degrees about y through its centre at the first run, its
+// rotation about the tilted spindle; pressed into an fcc plate, the axial force and the
+// spindle torque are the force and torque along that axis
+TEST(RigidTool, tilt_turns_the_tool_and_its_spindle)
+{
+  const double a = 5.0 * M_PI / 180.0;
+  const double s[3] = {std::sin(a), 0.0, std::cos(a)};    // z turned about y by 5 degrees
+  {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd(tool_only(3, 3.2 * D));
+    const std::vector<double> x0 = sim.gather("x", 3);
+    const double c0[3] = {0.2 * D, -0.1 * D, 0.3 * D};
+    sim.cmd("fix t all rigid-tool center " + num(c0[0]) + " " + num(c0[1]) + " " + num(c0[2]) +
+            " vel 1.0 0 0 omega 0 0 4000 tilt 5 0 1 0\nthermo 100000\nrun 500");
+    const std::vector<double> x = sim.gather("x", 3);
+    const double t = 500 * 1.0e-7, ey[3] = {0.0, 1.0, 0.0};
+    double worst = 0.0;
+    for (size_t i = 0; i < x0.size() / 3; i++) {
+      const double r0[3] = {x0[3 * i] - c0[0], x0[3 * i + 1] - c0[1], x0[3 * i + 2] - c0[2]};
+      double rt[3], r[3];
+      rodrigues(ey, a, r0, rt);
+      rodrigues(s, 4000.0 * t, rt, r);
+      const double want[3] = {c0[0] + 1.0 * t + r[0], c0[1] + r[1], c0[2] + r[2]};
+      for (int k = 0; k < 3; k++) worst = std::max(worst, std::fabs(x[3 * i + k] - want[k]));
+    }
+    std::printf("[ tool tilt ] max |x - closed form| after 500 steps %.2e m\n", worst);
+    EXPECT_LT(worst, 1.0e-17);
+  }
+  // the tool: the top two layers of an fcc block within 2.1 d of its axis, the layer below
+  // them deleted (a gap), plunged at 30 m/s until its lower edge presses into the plate
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(fcc_block_3d(6, 6, 6, D) +
+          "variable xc equal 0.5*(bound(all,xmin)+bound(all,xmax))\n"
+          "variable yc equal 0.5*(bound(all,ymin)+bound(all,ymax))\n"
+          "variable zt equal bound(all,zmax)\n");
+  const double xc = sim.eval("v_xc"), yc = sim.eval("v_yc"), zt = sim.eval("v_zt");
+  sim.cmd("region rt cylinder z " + num(xc) + " " + num(yc) + " " + num(2.1 * D) + " " +
+          num(zt - 0.8 * D) +
+          " INF units box\nset region rt type 2\n"
+          "region gap cylinder z " +
+          num(xc) + " " + num(yc) + " " + num(3.5 * D) + " " + num(zt - 1.5 * D) + " " +
+          num(zt - 0.8 * D) +
+          " units box\ndelete_atoms region gap\n"
+          "group tool type 2\ngroup plate type 1\nregion rb block INF INF INF INF INF " +
+          num(1.0 * D) +
+          " units box\ngroup base region rb\ngroup free subtract plate base\n"
+          "pair_style mca\npair_coeff * * " +
+          potential("duralumin.mca") +
+          " D16T Tool\nfix nve free nve/sphere\nfix t tool rigid-tool center " + num(xc) + " " +
+          num(yc) + " " + num(zt - 0.35 * D) +
+          " vel 0 0 -30.0 omega 0 0 3000 tilt 5 0 1 0\n"
+          "timestep 2.0e-8\nthermo 100000\nrun 1000");
+  double F[3], T[3];
+  for (int k = 0; k < 3; k++) {
+    F[k] = sim.eval("f_t[" + std::to_string(1 + k) + "]");
+    T[k] = sim.eval("f_t[" + std::to_string(4 + k) + "]");
+  }
+  const double axial = F[0] * s[0] + F[1] * s[1] + F[2] * s[2];
+  const double spin = T[0] * s[0] + T[1] * s[1] + T[2] * s[2];
+  std::printf("[ tool tilt ] plunge into a plate: axial force %.4g N (F = %.4g %.4g %.4g), "
+              "spindle torque %.4g N m\n",
+              sim.eval("f_t[12]"), F[0], F[1], F[2], sim.eval("f_t[13]"));
+  EXPECT_GT(axial, 1.0);    // the plate pushes the plunging tool back up its axis
+  EXPECT_NEAR(sim.eval("f_t[12]"), axial, 1e-12 * std::fabs(axial));
+  EXPECT_NEAR(sim.eval("f_t[13]"), spin, 1e-12 * std::fabs(spin) + 1e-20);
+  EXPECT_LT(spin, 0.0);    // the plate resists the spin
+}
+
+// a program restarts: N + restart + N steps equal 2N steps
+TEST(RigidTool, program_restart_equals_continuous_run)
+{
+  const std::string file = std::string(MCA_BINARY_DIR) + "/tool_program.restart";
+  const std::string fix = std::string(PROGRAM) +
+      "fix t all rigid-tool center 0 0 0 vel v_vx 0 v_vz omega v_wx v_wy v_wz tilt 3 1 0 0\n"
+      "thermo 100000\n";
+  std::vector<double> xc, xr;
+  {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd(tool_only(3, 2.2 * D) + fix + "run 450\nwrite_restart " + file + "\nrun 450");
+    xc = sim.gather("x", 3);
+  }
+  {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd("read_restart " + file + "\nneighbor 1e-4 bin\ntimestep 1.0e-7\n" + fix + "run 450");
+    xr = sim.gather("x", 3);
+  }
+  ASSERT_EQ(xc.size(), xr.size());
+  double dx = 0.0;
+  for (size_t k = 0; k < xc.size(); k++) dx = std::max(dx, std::fabs(xc[k] - xr[k]));
+  std::printf("[ tool program restart ] max |dx| %.2e m\n", dx);
+  EXPECT_LT(dx, 1.0e-18);
+}
+
 // ---------------------------------------------------------------------------------------
 // compute mca/porosity
 
@@ -365,7 +537,7 @@ TEST(Porosity, region_without_automata_is_all_void)
 // bad input: fix rigid-tool and compute mca/porosity
 TEST(BadInput, rigid_tool_and_porosity)
 {
-  const std::string tool = tool_only(2, 2.2 * D);
+  const std::string tool = tool_only(2, 2.2 * D), tool3 = tool_only(3, 2.2 * D);
   // a fixed box, automata in its left half only
   const std::string half = hex_block_2d(8, 8, D, "f f p") +
       "region right block 0.0041 INF INF INF INF INF units box\ndelete_atoms region right\n"
@@ -390,6 +562,22 @@ TEST(BadInput, rigid_tool_and_porosity)
       {tool + "fix t all rigid-tool" + good + " ramp -1", "ramp -1 out of range"},
       {tool + "fix t all rigid-tool" + good + " spin 3", "unknown keyword spin"},
       {tool + "fix t all rigid-tool center 0 0", "center needs 3 values"},
+      {tool + "fix t all rigid-tool center 0 0 0 vel v_nope 0 0 omega 0 0 100\nrun 0",
+       "variable nope (vx) does not exist"},
+      {tool +
+           "variable w atom x\nfix t all rigid-tool center 0 0 0 vel 1 0 0 omega 0 0 v_w\n"
+           "run 0",
+       "variable w (wz) is not equal-style"},
+      {tool +
+           "variable w equal exp(1000)\nfix t all rigid-tool center 0 0 0 vel 1 0 0 omega 0 0 "
+           "v_w\nrun 1",
+       "variable w is inf at t"},
+      {tool + "variable v equal 1\nfix t all rigid-tool center 0 0 0 vel 1 0 v_v omega 0 0 100",
+       "vz = 0"},
+      {tool + "fix t all rigid-tool" + good + " tilt 5 0 1 0", "tilt needs a 3D system"},
+      {tool3 + "fix t all rigid-tool" + good + " tilt 5 0 0 0", "tilt axis (0, 0, 0) has no"},
+      {tool3 + "fix t all rigid-tool" + good + " tilt 95 0 1 0", "tilt angle 95 out of range"},
+      {tool3 + "fix t all rigid-tool" + good + " tilt 5 0 1", "tilt needs 4 values"},
       {tool + "fix n all nve/sphere\nfix t all rigid-tool" + good + "\nrun 0",
        "also moved by fix n nve/sphere"},
       {tool + "fix t all rigid-tool" + good + "\nfix u all rigid-tool" + good + "\nrun 0",
