@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 using namespace mca_test;
 
@@ -448,6 +449,82 @@ TEST(Porosity, isolated_holes_give_their_area)
         "[ porosity ] %g isolated holes, h = d/%g: void fraction %.6f, expected %.6f (%+.3f%%)\n",
         nholes, D / h, p, expect, 100 * (p / expect - 1));
     EXPECT_NEAR(p / expect, 1.0, 0.02);
+  }
+}
+
+// 3D: an fcc block (covering radius d/sqrt(2)) with a spherical and a cylindrical hole. The
+// reference is an independent Monte Carlo estimate of the same definition (a point is void
+// where no automaton lies within its covering radius), by brute force over random points
+// near the hole; the compute's grid of h = d/25 agrees within 2%, a perfect block gives 0
+TEST(Porosity, fcc_3d_holes_against_monte_carlo)
+{
+  const double a = D * 1.4142135623730951, lo = 2 * a, hi = 6 * a, c = 4 * a;
+  const double cover = D / std::sqrt(2.0);
+  struct Hole {
+    const char *name, *del;
+    double box[6];    // where void can be: the hole's bounding box grown by the cover
+  } holes[] = {
+      {"none", "", {c, c, c, c, c, c}},
+      {"sphere r = 1.6 d",
+       "region hole sphere $(4*v_a) $(4*v_a) $(4*v_a) 1.6e-3 units box\n",
+       {c - 2.4 * D, c + 2.4 * D, c - 2.4 * D, c + 2.4 * D, c - 2.4 * D, c + 2.4 * D}},
+      {"cylinder r = 1.2 d",
+       "region hole cylinder z $(4*v_a) $(4*v_a) 1.2e-3 INF INF units box\n",
+       {c - 2.0 * D, c + 2.0 * D, c - 2.0 * D, c + 2.0 * D, lo, hi}},
+  };
+  for (const auto &hole : holes) {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd(fcc_block_3d(8, 8, 8, D) + "variable a equal " + num(a) + "\n" + hole.del +
+            (hole.del[0] ? "delete_atoms region hole\n" : "") +
+            "pair_style mca packing fcc\npair_coeff * * " + potential("duralumin.mca") +
+            " D16T D16T\nregion rp block " + num(lo) + " " + num(hi) + " " + num(lo) + " " +
+            num(hi) + " " + num(lo) + " " + num(hi) +
+            " units box\ncompute p all mca/porosity region rp resolution " + num(D / 25) +
+            "\nthermo_style custom step c_p[1]\nrun 0");
+    const double p = sim.eval("c_p[1]");
+    if (!hole.del[0]) {
+      std::printf("[ porosity 3D ] perfect fcc block: %.3g\n", p);
+      EXPECT_EQ(p, 0.0);
+      continue;
+    }
+    // Monte Carlo: random points in the hole's box (within the region), void if no automaton
+    // within the covering radius
+    const std::vector<double> x = sim.gather("x", 3);
+    double b[6];
+    for (int k = 0; k < 3; k++) {
+      b[2 * k] = std::max(hole.box[2 * k], lo);
+      b[2 * k + 1] = std::min(hole.box[2 * k + 1], hi);
+    }
+    std::vector<double> near;
+    for (size_t i = 0; i < x.size() / 3; i++) {
+      bool in = true;
+      for (int k = 0; k < 3; k++)
+        in = in && x[3 * i + k] > b[2 * k] - cover && x[3 * i + k] < b[2 * k + 1] + cover;
+      if (in) near.insert(near.end(), &x[3 * i], &x[3 * i] + 3);
+    }
+    std::mt19937_64 rng(12345);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    const long n = 400000;
+    long nvoid = 0;
+    for (long m = 0; m < n; m++) {
+      double q[3];
+      for (int k = 0; k < 3; k++) q[k] = b[2 * k] + (b[2 * k + 1] - b[2 * k]) * u01(rng);
+      bool solid = false;
+      for (size_t i = 0; i < near.size() && !solid; i += 3) {
+        const double dx = q[0] - near[i], dy = q[1] - near[i + 1], dz = q[2] - near[i + 2];
+        solid = dx * dx + dy * dy + dz * dz <= cover * cover;
+      }
+      nvoid += !solid;
+    }
+    const double vbox = (b[1] - b[0]) * (b[3] - b[2]) * (b[5] - b[4]);
+    const double f = static_cast<double>(nvoid) / n;
+    const double vref = f * vbox, sref = std::sqrt(f * (1 - f) / n) * vbox;
+    const double vreg = std::pow(hi - lo, 3), vgot = p * vreg;
+    std::printf("[ porosity 3D ] %s: void %.5g mm^3 (grid h = d/25), Monte Carlo %.5g +- %.2g "
+                "mm^3 (%+.2f%%)\n",
+                hole.name, vgot * 1e9, vref * 1e9, sref * 1e9, 100 * (vgot / vref - 1));
+    EXPECT_GT(vref, 0.0);
+    EXPECT_NEAR(vgot / vref, 1.0, 0.02);
   }
 }
 
