@@ -181,6 +181,14 @@ add_test(NAME example_fsw_quick COMMAND ${CMAKE_COMMAND} -DLMP=$<TARGET_FILE:lmp
   -DREPO=${PROJECT_SOURCE_DIR} -DREF=${CMAKE_CURRENT_SOURCE_DIR}/data/fsw_quick_ref.txt
   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/example_fsw_quick -P ${CMAKE_CURRENT_SOURCE_DIR}/fsw_quick_test.cmake)
 
+# V11: the Table 1 trend as ensembles (3 regimes x 3 replicas at the coarse geometry, two
+# jobs: about 6 minutes on 2 cores); an ensemble, so not under the sanitizer
+if(NOT MCA_SANITIZE)
+  add_test(NAME example_fsw_trend COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/fsw_trend_test.py ${CMAKE_CURRENT_BINARY_DIR}/fsw_trend)
+  set_tests_properties(example_fsw_trend PROPERTIES ENVIRONMENT "${_pyenv}" PROCESSORS 2)
+endif()
+
 # the bonding example's control: elastic pressing welds nothing and carries no tension
 add_test(NAME example_bonding_control COMMAND $<TARGET_FILE:lmp> -in in.weld2d -log none
   -var press 0.002 -var shear 0.0 -var out ${CMAKE_CURRENT_BINARY_DIR}/weld2d_control.dat

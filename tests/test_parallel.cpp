@@ -459,12 +459,12 @@ TEST(ParallelTool, tilted_program_plunge)
               "pair_style mca\npair_coeff * * " +
               repo_dir() +
               "/potentials/duralumin.mca D16T Tool\nfix nve plate nve/sphere\n"
-              "variable vz equal -30.0*(time<1.6e-5)\nvariable vx equal 5.0*(time>=1.6e-5)\n"
+              "variable vz equal -60.0*(time<6.0e-6)\nvariable vx equal 5.0*(time>=6.0e-6)\n"
               "variable wz equal 3000.0*(time/4.0e-6)*(time<4.0e-6)+3000.0*(time>=4.0e-6)\n"
               "fix t tool rigid-tool center " +
               num(xc) + " " + num(yc) + " " + num(zt - 0.35 * D) +
               " vel v_vx 0 v_vz omega 0 0 v_wz tilt -3 0 1 0\n"
-              "timestep 2.0e-8\nthermo 100000\nthermo_modify lost error\nrun 1000");
+              "timestep 2.0e-8\nthermo 100000\nthermo_modify lost error\nrun 400");
       st.x = sim.gather("x", 3);
       loads[0] = sim.eval("f_t[12]");
       loads[1] = sim.eval("f_t[13]");
@@ -477,7 +477,8 @@ TEST(ParallelTool, tilted_program_plunge)
   if (world_rank() == 0) {
     std::printf("[ tool program np 1 ] axial force %.6g N, spindle torque %.6g N m, work %.6g J\n",
                 lref[0], lref[1], lref[2]);
-    EXPECT_GT(std::fabs(lref[0]), 1.0);    // the tool is in contact with the plate
+    EXPECT_GT(lref[0], 1.0);    // the plunging tool presses into the plate
+    EXPECT_LT(lref[1], 0.0);    // and the plate resists its spin
   }
   for (int n : {1, 2, 4})
     for (bool newton : {true, false}) {

@@ -50,6 +50,11 @@ def run_regime(ratio, args, comm=None, seed=0):
         cmd += ["-var", "thermal", "1", "-var", "soften", "0" if args.no_softening else "1"]
     if seed:
         cmd += ["-var", "seed", str(seed)]
+    for nv in getattr(args, "var", None) or []:    # further deck variables: name=value
+        name, value = nv.split("=", 1)
+        cmd += ["-var", name, value]
+    if getattr(args, "material", None):
+        cmd += ["-var", "pot", os.path.abspath(args.material)]
     t0 = time.time()
     cwd = os.getcwd()
     os.chdir(HERE)    # the deck finds ../../potentials
@@ -74,7 +79,10 @@ def collect(out, ratio):
         if line.startswith("RESULT"):
             f = line.split()[1:]
             for k in range(0, len(f) - 1, 2):
-                vals[f[k]] = float(f[k + 1])
+                try:
+                    vals[f[k]] = float(f[k + 1])
+                except ValueError:    # a word (trace_from)
+                    vals[f[k]] = f[k + 1]
     res = {
         "ratio": ratio,
         "V_trans_m_s": VROT / ratio,
@@ -95,13 +103,11 @@ def collect(out, ratio):
               "heat_in_tool", "heat_lost_to_frame", "T_above_1mm", "T_below_1mm"):
         if k in vals:
             res[k] = vals[k]
-    # mean tool torque and force over the second half of the weld (tool.dat columns:
-    # time x Fx Fy Tz ...)
-    rows = [list(map(float, line.split())) for line in open(os.path.join(out, "tool.dat"))
-            if line.strip() and not line.startswith("#")]
-    half = rows[len(rows) // 2:]
-    res["torque_N_m"] = sum(r[4] for r in half) / max(len(half), 1)
-    res["Fx_N"] = sum(r[2] for r in half) / max(len(half), 1)
+    # the spindle's torque and the travel force, means over every step of the steady weld
+    # (the deck's RESULT torque, force_travel: after the tool has left its start footprint)
+    res["torque_N_m"] = vals["torque"]
+    res["Fx_N"] = vals["force_travel"]
+    res["trace_mm"] = 1e3 * (vals["trace_x1"] - vals["trace_x0"])
     res["paper_porosity_pct"] = PAPER.get(ratio, float("nan"))
     res.update(analyse(out))
     return res
@@ -192,6 +198,17 @@ def ensemble(runs, keys):
     return out
 
 
+def welch(a, b, key):
+    """Difference of two ensemble means (b - a), its 95% confidence half-width (Welch's t with
+    the Welch-Satterthwaite degrees of freedom) and those degrees of freedom."""
+    import math
+
+    va, vb = a[key + "_std"] ** 2 / a["replicas"], b[key + "_std"] ** 2 / b["replicas"]
+    df = (va + vb) ** 2 / (va ** 2 / (a["replicas"] - 1) + vb ** 2 / (b["replicas"] - 1))
+    t = T95[min(max(int(df), 1), len(T95)) - 1] if df < len(T95) else 1.96
+    return b[key] - a[key], t * math.sqrt(va + vb), df
+
+
 def plot(results, outdir):
     import matplotlib
 
@@ -247,6 +264,9 @@ def main():
                     help="with --thermal: no Johnson-Cook softening (in.fsw -var soften 0)")
     ap.add_argument("--replicas", type=int, default=1,
                     help="runs per regime, each perturbed by its seed (in.fsw -var seed)")
+    ap.add_argument("--var", action="append", metavar="NAME=VALUE",
+                    help="a further deck variable (in.fsw -var NAME VALUE); repeatable")
+    ap.add_argument("--material", default=None, help="material file instead of duralumin.mca")
     ap.add_argument("--outdir", default="fsw_sweep")
     ap.add_argument("--report", action="store_true",
                     help="no runs: rebuild the table and plots from the regimes in --outdir")
@@ -298,7 +318,7 @@ def main():
         runs = [worker((r, sd, args)) for r, sd in jobs]
 
     keys = ["V_trans_m_s", "porosity_pct", "paper_porosity_pct", "crack_pct",
-            "seam_above_mm", "seam_below_mm", "seam_below_over_above", "torque_N_m", "Fx_N",
+            "seam_above_mm", "seam_below_mm", "seam_below_over_above", "torque_N_m", "Fx_N", "trace_mm",
             "front_density", "front_pressure_MPa", "rear_pressure_MPa",
             "tool_work_J", "energy_residual", "links_broken", "links_formed", "automata",
             "automata_in_seam", "steps", "ranks", "wall_s"]
@@ -338,6 +358,12 @@ def main():
         print(f"[sweep] plot: {plot(results, args.outdir)}")
     except ImportError:
         print("[sweep] matplotlib missing: no plot (apt-get install python3-matplotlib)")
+    if args.replicas > 1:    # consecutive regimes: is the change of the mean porosity significant?
+        for a, b in zip(results, results[1:]):
+            diff, ci, df = welch(a, b, "porosity_pct")
+            print(f"[sweep] {a['ratio']:g} -> {b['ratio']:g}: porosity {diff:+.2f} +- {ci:.2f} "
+                  f"vol.% (95% CI, Welch, {df:.1f} dof): "
+                  f"{'significant' if abs(diff) > ci else 'not significant'}")
     por = [r["porosity_pct"] for r in results]
     ci = [r.get("porosity_pct_ci95", float("nan")) for r in results]
     mono = all(a < b for a, b in zip(por, por[1:]))
