@@ -571,6 +571,7 @@ void PairMCA::grow_scratch()
 void PairMCA::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  in_compute = true;
   grow_scratch();
   // (owned automata only: every use of 1/Omega is once per owned automaton)
   if (packing != Packing::AUTO)
@@ -600,6 +601,7 @@ void PairMCA::compute(int eflag, int vflag)
     else
       energy_pass<3>();
   }
+  in_compute = false;
 }
 
 /* ----------------------------------------------------------------------

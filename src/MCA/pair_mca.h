@@ -229,10 +229,14 @@ class PairMCA : public Pair {
     int size() const;
   };
   CommStage comm_now;    // the stage under way
+  // inside compute(): the stages' time is billed to Comm, not Pair, so that the timer
+  // breakdown and fix balance's time weights see each rank's own work
+  bool in_compute = false;
   // the block of a per-atom array of rows (memory->create), or null before any atom
   static double *flat(double **a) { return a ? a[0] : nullptr; }
   void forward(const CommStage &);
   void reverse(const CommStage &);
+  bool any_rank(bool mine);
 
   // This step's pairs with a record (canonical orientation), found by pass 0 and kept as
   // streams indexed by the pair k: record pointer, automata, geometry (and, for the motion

@@ -8,6 +8,7 @@
 
 #include "comm.h"
 #include "error.h"
+#include "timer.h"
 
 using namespace LAMMPS_NS;
 
@@ -26,7 +27,9 @@ void PairMCA::forward(const CommStage &stage)
   if (stage.size() > comm_forward)
     error->one(FLERR, "Pair style mca: forward stage of {} values exceeds comm_forward {}",
                stage.size(), comm_forward);
+  if (in_compute) timer->stamp(Timer::PAIR);
   comm->forward_comm(this, stage.size());
+  if (in_compute) timer->stamp(Timer::COMM);
 }
 
 void PairMCA::reverse(const CommStage &stage)
@@ -35,7 +38,19 @@ void PairMCA::reverse(const CommStage &stage)
   if (stage.size() > comm_reverse)
     error->one(FLERR, "Pair style mca: reverse stage of {} values exceeds comm_reverse {}",
                stage.size(), comm_reverse);
+  if (in_compute) timer->stamp(Timer::PAIR);
   comm->reverse_comm(this, stage.size());
+  if (in_compute) timer->stamp(Timer::COMM);
+}
+
+// true where any rank has it true (a reduction, billed to Comm as the stages are)
+bool PairMCA::any_rank(bool mine)
+{
+  int any = mine ? 1 : 0, any_all = 0;
+  if (in_compute) timer->stamp(Timer::PAIR);
+  MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
+  if (in_compute) timer->stamp(Timer::COMM);
+  return any_all != 0;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -248,9 +248,7 @@ template <int D> void PairMCA::fracture_pass()
   // while eps_eq is accumulated, every automaton's increment is made already (atom_stage,
   // the ghosts' by FWD_PLASTIC)
   if (!strain_wanted) {
-    int any = (nfracturing > 0), any_all = 0;
-    MPI_Allreduce(&any, &any_all, 1, MPI_INT, MPI_MAX, world);
-    if (!any_all) return;
+    if (!any_rank(nfracturing > 0)) return;
     if (need_strain.size() < static_cast<size_t>(nall)) need_strain.resize(atom->nmax);
     std::fill_n(need_strain.data(), nall, 0.0);
     for (size_t m = 0; m < nfracturing; m++) {
