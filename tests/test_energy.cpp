@@ -6,6 +6,7 @@
 // ring linked to a spinning tool co-rotates without drifting.
 #include "mca_test.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -113,6 +114,74 @@ TEST(StoredEnergy, released_contact_and_dropped_link_leave_nothing)
     EXPECT_EQ(sim.eval("c_sn"), 0.0);
     EXPECT_EQ(sim.eval("pe"), 0.0);
   }
+}
+
+// The core (pair_style mca core s): two automata closer than s r0 are pressed apart by
+// -M (s - r / r0), M the P-wave moduli K + 4G/3 of their half cells in series, a potential of
+// the distance alone with the energy S0 r0 M (s - r / r0)^2 / 2. A contact made at
+// r = 0.7 r0 starts stress-free, so with the core at 0.8 its force and energy are the core's
+// alone; at 0.85 r0 there is none.
+namespace {
+std::string two_automata(double s, double core)
+{
+  return "units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nregion box block -0.01 0.01 -0.01 0.01 -0.0005 0.0005 units "
+         "box\ncreate_box 2 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single " +
+      num(s * D) + " 0 0 units box\nset type * diameter " + num(D) +
+      "\nneighbor 1.0e-4 nsq\npair_style mca packing hex core " + num(core) + "\npair_coeff * * " +
+      elastic_file() +
+      " NU33 STIFF\ntimestep 1.0e-9\nfix 2 all enforce2d\nthermo_style custom step pe ke\n";
+}
+}    // namespace
+
+TEST(Core, force_and_energy_are_the_closed_form)
+{
+  // NU33: E 72 GPa, nu 0.33; STIFF: K 175 GPa, G 81 GPa (tests/data/elastic.mca)
+  const double K1 = E / (3 * (1 - 2 * NU)), G1 = E / (2 * (1 + NU));
+  const double M1 = K1 + 4 * G1 / 3, M2 = 175.0e9 + 4 * 81.0e9 / 3;
+  const double M = 2 * M1 * M2 / (M1 + M2), S0 = D * D / std::sqrt(3.0);
+  for (const double s : {0.7, 0.85}) {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd(two_automata(s, 0.8) + "run 0");
+    const double gap = (s < 0.8) ? 0.8 - s : 0.0;
+    const double F = S0 * M * gap, W = 0.5 * S0 * D * M * gap * gap;
+    std::printf("[ core ] r = %.2f r0: force on a %.8g N (closed form %.8g), pe %.8g J (%.8g)\n", s,
+                sim.eval("fx[1]"), -F, sim.eval("pe"), W);
+    EXPECT_NEAR(sim.eval("fx[1]"), -F, 1.0e-12 * S0 * M);
+    EXPECT_NEAR(sim.eval("fx[2]"), F, 1.0e-12 * S0 * M);
+    EXPECT_NEAR(sim.eval("pe"), W, 1.0e-12 * S0 * D * M);
+  }
+}
+
+// Two automata thrown at each other fast enough to pass r = 0.8 r0 as a bare contact rebound;
+// with the core at 0.8 they turn back at a larger distance. Both collisions are elastic (the
+// head-on contact has no slip): the kinetic energy after the rebound is the one before, to the
+// integrator's O(dt^2) (0.1%), so the core's forces are the gradient of its energy.
+TEST(Core, head_on_rebound_conserves_energy)
+{
+  double smin[2];
+  for (const int with_core : {0, 1}) {
+    Sim sim(MPI_COMM_SELF);
+    sim.cmd(two_automata(1.0, with_core ? 0.8 : 0.0) +
+            "fix 1 all nve/sphere\ngroup a id 1\ngroup b id 2\nvelocity a set 1000 0 0 units "
+            "box\nvelocity b set -1000 0 0 units box\nrun 0");
+    const double ke0 = sim.eval("ke");
+    double s = 1.0, lo = 1.0;
+    for (int k = 0; k < 400 && !(s > 1.0 && lo < 1.0); k++) {
+      sim.cmd("run 10 pre no post no");
+      s = (sim.eval("x[2]") - sim.eval("x[1]")) / D;
+      lo = std::min(lo, s);
+    }
+    smin[with_core] = lo;
+    std::printf("[ core rebound ] core %s: closest r = %.4f r0, kinetic energy after / before "
+                "%.6f, pe after %.3g J\n",
+                with_core ? "0.8" : "off", lo, sim.eval("ke") / ke0, sim.eval("pe"));
+    ASSERT_GT(s, 1.0) << "the automata did not separate";
+    EXPECT_NEAR(sim.eval("ke") / ke0, 1.0, 1.0e-3);
+    EXPECT_EQ(sim.eval("pe"), 0.0);
+  }
+  EXPECT_LT(smin[0], 0.8);        // the bare contact lets them pass the core's distance
+  EXPECT_GT(smin[1], smin[0]);    // the core turns them back earlier
 }
 
 // Coulomb slip: a row slid over an unlinked block under the normal load N dissipates mu N x

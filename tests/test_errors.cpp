@@ -141,6 +141,8 @@ TEST(BadInput, pair_style_keywords)
   EXPECT_ERROR(good_block + "pair_style mca mass_scale -2\n", "mass_scale", "> 0");
   EXPECT_ERROR(good_block + "pair_style mca link_tol 0.9\n", "link_tol", "0 <= T < 0.5");
   EXPECT_ERROR(good_block + "pair_style mca cutoff 1.01\n", "cutoff", "1 + link_tol");
+  EXPECT_ERROR(good_block + "pair_style mca core 1.0\n", "core 1.0 out of range", "0 <= s < 1");
+  EXPECT_ERROR(good_block + "pair_style mca core -0.1\n", "core -0.1 out of range", "0 <= s < 1");
 }
 
 TEST(BadInput, timestep_beyond_stable_estimate)
@@ -253,6 +255,30 @@ TEST(BadInput, fix_mca_plasticity_group_warning)
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("automata of plastic materials are outside group half; they stay elastic"),
             std::string::npos);
+}
+
+// plasticity on the simple cubic packing: a warning that its free faces yield early
+// (doc/Howto_mca.rst, "Energy"); none on fcc
+TEST(BadInput, plasticity_on_simple_cubic_warns)
+{
+  for (const std::string lat : {"sc", "fcc"}) {
+    const std::string log = std::string(MCA_BINARY_DIR) + "/sc_warning.log";
+    Sim sim(MPI_COMM_SELF);
+    const double a = (lat == "sc") ? 1.0e-3 : 1.0e-3 * std::sqrt(2.0);
+    sim.cmd("log " + log +
+            "\nunits si\nboundary s s s\natom_style sphere\natom_modify map array\n"
+            "comm_modify vel yes\nlattice " +
+            lat + " " + num(a) +
+            "\nregion box block 0 4 0 4 0 4\ncreate_box 1 box\ncreate_atoms 1 box\n"
+            "set type 1 diameter 1.0e-3\nneighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " +
+            repo_dir() +
+            "/tests/data/plastic.mca BILIN\nfix p all mca/plasticity\nfix 1 all nve/sphere\n"
+            "timestep 1.0e-8\nrun 0\nlog none");
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const bool warned = text.find("plasticity on the simple cubic packing") != std::string::npos;
+    EXPECT_EQ(warned, lat == "sc") << lat;
+  }
 }
 
 // fix mca/bond: the fix without the pair, its arguments, two fixes, and the material-file
@@ -454,26 +480,38 @@ TEST(Restart, older_pair_format_is_a_clear_error)
     sim.cmd(good_block + pair + run_deck + "\nwrite_restart " + file);
   }
   EXPECT_EQ(deck_error("read_restart " + file + "\n" + run_deck), "");
-  // the pair section: the style name "mca" with its terminating zero, then the format (-4)
+  // the pair section: the style name "mca" with its terminating zero, then the format (-5)
   std::string bytes;
   {
     std::ifstream in(file, std::ios::binary);
     bytes.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   }
-  int format = -4;
+  int format = -5;
   const std::string key = std::string("mca", 4) + std::string(reinterpret_cast<char *>(&format), 4);
   const size_t at = bytes.find(key);
-  ASSERT_NE(at, std::string::npos) << "no pair mca section of format 4 in " << file;
+  ASSERT_NE(at, std::string::npos) << "no pair mca section of format 5 in " << file;
   ASSERT_EQ(bytes.find(key, at + 1), std::string::npos);
+  // format 4 is format 5 without the core setting (the fifth of the settings' doubles, after
+  // the format and three ints, then four doubles): it is read, as a run without the core
+  {
+    std::string old = bytes;
+    format = -4;
+    old.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
+    old.erase(at + 4 + 16 + 32, 8);
+    std::ofstream(file, std::ios::binary) << old;
+    EXPECT_EQ(deck_error("read_restart " + file + "\n" + run_deck), "");
+  }
   // format 3 (the tallies in the state store) and format 2 (an accumulated volumetric strain)
   for (format = -3; format <= -2; format++) {
     bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
     std::ofstream(file, std::ios::binary) << bytes;
     const std::string which = "restart format " + std::to_string(-format);
-    EXPECT_ERROR("read_restart " + file, "Pair style mca", which.c_str(), "reads format 4 only");
+    EXPECT_ERROR("read_restart " + file, "Pair style mca", which.c_str(),
+                 "reads formats 4 and 5 only");
   }
   format = 0;    // as format 1 began: the packing (AUTO)
   bytes.replace(at + 4, 4, std::string(reinterpret_cast<char *>(&format), 4));
   std::ofstream(file, std::ios::binary) << bytes;
-  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 1", "reads format 4 only");
+  EXPECT_ERROR("read_restart " + file, "Pair style mca", "restart format 1",
+               "reads formats 4 and 5 only");
 }

@@ -33,8 +33,8 @@ std::string deck(int dim, bool newton, bool plastic = false, bool bond = false,
   }
   s += "set region rup type 2\n"
        "neighbor 0.0001 bin\nneigh_modify every 1 delay 0 check yes\n"
-       "pair_style mca\npair_coeff * * " +
-      repo_dir() +
+       "pair_style mca" +
+      std::string(bond ? " core 0.99" : "") + "\npair_coeff * * " + repo_dir() +
       (bond ? "/tests/data/plastic.mca WELD WELD\nfix pl all mca/plasticity\nfix bd all mca/bond\n"
            : thermal ? "/tests/data/thermal.mca ALPL ALPL\nfix pl all mca/plasticity\n"
            : plastic ? "/tests/data/plastic.mca BILIN BILIN\nfix pl all mca/plasticity\n"
@@ -174,8 +174,9 @@ const int NSTEPS = 300;
 
 }    // namespace
 
-// parameter: dimension (2, 3), plus 10 for the plastic deck, plus 20 for plastic + bonds, plus
-// 30 for plastic + heat
+// parameter: dimension (2, 3), plus 10 for the plastic deck, plus 20 for plastic + bonds (and
+// the core of pair_style mca, at 0.99: the colliding halves' contacts reach it), plus 30 for
+// plastic + heat
 class Parallel : public ::testing::TestWithParam<int> {};
 
 TEST_P(Parallel, V9_rank_count_and_newton_invariance)
@@ -205,11 +206,20 @@ TEST_P(Parallel, V9_rank_count_and_newton_invariance)
       std::printf("[ %dD plastic ] largest eps_pl %.3e\n", dim, epl);
       EXPECT_GT(epl, 1.0e-4);
     }
-    if (bond) {    // and links that break and form
+    if (bond) {    // and links that break and form, and pairs pressed into the core
       std::printf("[ %dD bonds ] broken %.0f, formed %.0f\n", dim, ref[1].links[0],
                   ref[1].links[1]);
       EXPECT_GT(ref[1].links[0], 0.0);
       EXPECT_GT(ref[1].links[1], 0.0);
+      Sim bare(comm);
+      std::string d = deck(dim, true, plastic, bond, 1000.0, thermal);
+      d.replace(d.find(" core 0.99"), 10, "");
+      bare.cmd(d + "run 100");
+      const State b = snapshot(bare);
+      double dx = 0;
+      for (size_t k = 0; k < b.x.size(); k++) dx = std::max(dx, std::fabs(b.x[k] - ref[0].x[k]));
+      std::printf("[ %dD bonds ] the core moves positions by up to %.3g m in 100 steps\n", dim, dx);
+      EXPECT_GT(dx, 1.0e-10);
     }
   });
   for (int n : {1, 2, 4}) {

@@ -67,6 +67,32 @@ namespace MCA_NS {
         cmean[t] = m.rigid ? 0.0 : m.lambda() / m.K;
         nu_zz[t] = m.rigid ? 0.0 : 0.5 * m.lambda() / (m.lambda() + m.G);
       }
+      // the core's modulus of a type pair: the two half cells' P-wave moduli K + 4G/3 in series
+      core_mod.assign(n * n, 0.0);
+      for (size_t ta = 1; ta < n; ta++)
+        for (size_t tb = 1; tb < n; tb++) {
+          const double ma = bulk[ta] + 4.0 * shear[ta] / 3.0, mb = bulk[tb] + 4.0 * shear[tb] / 3.0;
+          core_mod[ta * n + tb] = 2.0 * ma * mb / (ma + mb);
+        }
+      ncore = n;
+    }
+
+    // The core of an automaton: below s = r / r0 = s_core a pair is pressed apart by the normal
+    // stress -M (s_core - s), a conservative force of the distance alone (energy
+    // S0 r0 M (s_core - s)^2 / 2). The incremental law keeps no memory of a compression that
+    // plastic relaxation or a contact's stress-free start has erased, so without it automata
+    // can be pushed into each other at little pressure (doc/Howto_mca.rst, "Energy"). Off at
+    // s_core = 0.
+    void set_core(double s) { core_s = s; }
+    double core() const { return core_s; }
+    MCA_ALWAYS_INLINE double core_stress(int ta, int tb, double s) const
+    {
+      return (s < core_s) ? -core_mod[ta * ncore + tb] * (core_s - s) : 0.0;
+    }
+    double core_energy(int ta, int tb, double S0, double r0, double s) const
+    {
+      const double ds = core_s - s;
+      return (s < core_s) ? 0.5 * S0 * r0 * core_mod[ta * ncore + tb] * ds * ds : 0.0;
     }
 
     // When every type has one radius (the usual packing) the law of each type pair is a
@@ -185,6 +211,9 @@ namespace MCA_NS {
     std::vector<int> rigid;
 
    private:
+    std::vector<double> core_mod;    // per type pair (ta * ncore + tb)
+    size_t ncore = 0;
+    double core_s = 0.0;
     std::vector<PairLaw> law_tab;
     int stride = 0;
     bool uniform_radius = false;

@@ -48,7 +48,7 @@ const char *const cite_mca =
 const char *const HISTORY_ID = "NEIGH_HISTORY_MCA";
 const char *const STORE_ID = "MCA_ATOM";
 const char *const TALLY_ID = "MCA_DISSIPATION";
-constexpr int RESTART_FORMAT = 4;    // write_restart
+constexpr int RESTART_FORMAT = 5;    // write_restart
 }    // namespace
 
 /* ---------------------------------------------------------------------- */
@@ -202,9 +202,14 @@ void PairMCA::settings(int narg, char **arg)
       cutoff_factor = utils::numeric(FLERR, val, false, lmp);
       if (!(cutoff_factor > 1.0 && cutoff_factor <= 3.0))
         error->all(FLERR, "Pair style mca: cutoff {} out of range (valid: 1 < F <= 3)", val);
+    } else if (key == "core") {
+      core_factor = utils::numeric(FLERR, val, false, lmp);
+      if (!(core_factor >= 0.0 && core_factor < 1.0))
+        error->all(FLERR, "Pair style mca: core {} out of range (valid: 0 <= s < 1; 0: off)", val);
     } else {
       error->all(FLERR,
-                 "Pair style mca: unknown keyword {} (valid: packing mass_scale link_tol cutoff)",
+                 "Pair style mca: unknown keyword {} (valid: packing mass_scale link_tol cutoff "
+                 "core)",
                  key);
     }
     iarg += 2;
@@ -281,6 +286,7 @@ void PairMCA::set_type_parameters()
 {
   const int ntypes = atom->ntypes;
   elastic.set_types(type_materials());
+  elastic.set_core(core_factor);
   contact.set_types(ntypes, type_interfaces());
   const int n1 = ntypes + 1;
   heat_share.assign(static_cast<size_t>(n1) * n1, 0.5);
@@ -582,6 +588,12 @@ void PairMCA::compute(int eflag, int vflag)
   if (!links_made) {
     detect_packing();
     for (int i = 0; i < atom->nlocal; i++) invvol[i] = 1.0 / cell_volume(i);
+    if (plastic && packing == Packing::SC && comm->me == 0)
+      error->warning(FLERR,
+                     "Pair style mca: plasticity on the simple cubic packing: automata on a free "
+                     "face miss the face along its normal and carry up to 10% more axial stress, "
+                     "and a slender block yields up to 3% below the J2 curve (fcc: within 0.5%; "
+                     "doc/Howto_mca.rst, \"Energy\")");
   }
   const bool first_links = !links_made;
   if (first_links) natoms_linked = atom->natoms;
@@ -653,18 +665,20 @@ void PairMCA::non_finite(int i)
 /* ----------------------------------------------------------------------
    restart: the format, settings, the materials (as material-file text, exact to 17
    digits), the type map. Per-pair history and per-automaton state are in the fixes.
-   Format 4 (written as -4, where format 1 began with the packing, >= 0): history records of
+   Format 5 (written as -5, where format 1 began with the packing, >= 0): history records of
    6 (2D) / 10 (3D) values; the automata's state in two stores, the state (16 values) and
-   the dissipation tallies (4). Format 3 kept the tallies in the state store, format 2 had no
+   the dissipation tallies (4); the settings with the core. Format 4 had no core (read as
+   core 0, as it ran). Format 3 kept the tallies in the state store, format 2 had no
    tallies and an accumulated volumetric strain, format 1 an orientation mark.
 ------------------------------------------------------------------------- */
 
 void PairMCA::write_restart(FILE *fp)
 {
   int ip[4] = {-RESTART_FORMAT, static_cast<int>(packing), links_made, atom->ntypes};
-  double dp[4] = {mass_scale, link_tol, cutoff_factor, static_cast<double>(natoms_linked)};
+  double dp[5] = {mass_scale, link_tol, cutoff_factor, static_cast<double>(natoms_linked),
+                  core_factor};
   fwrite(ip, sizeof(int), 4, fp);
-  fwrite(dp, sizeof(double), 4, fp);
+  fwrite(dp, sizeof(double), 5, fp);
   const std::string text = material_text(mat, interfaces);
   int n = static_cast<int>(text.size());
   fwrite(&n, sizeof(int), 1, fp);
@@ -684,21 +698,22 @@ void PairMCA::read_restart(FILE *fp)
   int format = 0;
   if (me == 0) utils::sfread(FLERR, &format, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(&format, 1, MPI_INT, 0, world);
-  if (format != -RESTART_FORMAT)
+  if (format != -RESTART_FORMAT && format != -4)
     error->all(
         FLERR,
         "Pair style mca: the restart file has pair mca restart format {} (this version "
-        "reads format {} only: the dissipation tallies have a store of their own); start from "
-        "the data file, or continue with the version that wrote the restart",
+        "reads formats 4 and {} only: the dissipation tallies have a store of their own); start "
+        "from the data file, or continue with the version that wrote the restart",
         format >= 0 ? 1 : -format, RESTART_FORMAT);
+  const int ndp = (format == -4) ? 4 : 5;
   int ip[3] = {0, 0, 0};
-  double dp[4] = {0.0, 0.0, 0.0, 0.0};
+  double dp[5] = {0.0, 0.0, 0.0, 0.0, 0.0};
   if (me == 0) {
     utils::sfread(FLERR, ip, sizeof(int), 3, fp, nullptr, error);
-    utils::sfread(FLERR, dp, sizeof(double), 4, fp, nullptr, error);
+    utils::sfread(FLERR, dp, sizeof(double), ndp, fp, nullptr, error);
   }
   MPI_Bcast(ip, 3, MPI_INT, 0, world);
-  MPI_Bcast(dp, 4, MPI_DOUBLE, 0, world);
+  MPI_Bcast(dp, 5, MPI_DOUBLE, 0, world);
   if (ip[2] != atom->ntypes) error->all(FLERR, "Pair style mca: restart has {} types", ip[2]);
   packing = static_cast<Packing>(ip[0]);
   if (packing != Packing::AUTO) set_cell(packing);
@@ -707,6 +722,7 @@ void PairMCA::read_restart(FILE *fp)
   link_tol = dp[1];
   cutoff_factor = dp[2];
   natoms_linked = static_cast<bigint>(dp[3]);
+  core_factor = dp[4];
 
   auto read_string = [&]() {
     int n = 0;

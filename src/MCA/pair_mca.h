@@ -145,9 +145,10 @@ class PairMCA : public Pair {
   // settings
   MCA_NS::Packing packing;    // resolved packing (AUTO until detected)
   double mass_scale, link_tol, cutoff_factor;
-  int links_made;          // 1 once the initial links of the first run exist
-  int strain_wanted;       // 1 while eps_eq is accumulated (compute mca/atom eps_eq)
-  bigint natoms_linked;    // automata at the first run (none may be added later)
+  double core_factor = 0.0;    // s_core of ElasticLaw::core_stress (0: off)
+  int links_made;              // 1 once the initial links of the first run exist
+  int strain_wanted;           // 1 while eps_eq is accumulated (compute mca/atom eps_eq)
+  bigint natoms_linked;        // automata at the first run (none may be added later)
 
   // materials: the file's blocks, the type -> material map
   std::vector<MCA_NS::Material> mat;

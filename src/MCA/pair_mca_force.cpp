@@ -145,6 +145,7 @@ MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool strain, bool dis
                                       size_t k1)
 {
   const bool viscous = dissipate && contact.any_viscous();
+  const bool core = elastic.core() > 0.0;
   const double zero[3] = {0.0, 0.0, 0.0};
   const int nlocal = atom->nlocal, newton_pair = force->newton_pair;
   const PairStreams<D> ap = pairs<D>();
@@ -167,6 +168,18 @@ MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool strain, bool dis
     }
     if (strain) add_strain<D>(A, p, n, tvs[k], qa, qb);
     apply_pair_force<D, TENSOR>(A, p, n, F, qa, qb);
+    if (core) {
+      // the core's force, along n (no torque), outside the tensor (7): the plastic mean rule
+      // must not move the records towards a pressure they do not carry
+      const double r0 = A.radius[p.a] + A.radius[p.b];
+      const double sc = elastic.core_stress(A.type[p.a], A.type[p.b], p.r / r0);
+      if (sc != 0.0) {
+        const double Fc[3] = {A.face * r0 * r0 * sc * n[0], A.face * r0 * r0 * sc * n[1],
+                              D == 3 ? A.face * r0 * r0 * sc * n[2] : 0.0};
+        apply_pair_force<D, false>(A, p, n, Fc, qa, qb);
+        for (int d = 0; d < 3; d++) F[d] += Fc[d];
+      }
+    }
     // virial: force on a, x_a - x_b
     if (evflag)
       ev_tally_xyz(p.a, p.b, nlocal, newton_pair, 0.0, 0.0, F[0], F[1], F[2], -p.r * p.n[0],

@@ -149,8 +149,9 @@ inline double PairMCA::pair_energy_now(const ActivePair<D> &p, const double *mea
   const int a = p.a, b = p.b;
   const int ta = atom->type[a], tb = atom->type[b];
   const double ra = atom->radius[a], rb = atom->radius[b];
-  return elastic.pair_energy<D>(p.h, elastic.law(ta, tb, ra, rb), cell.face_area(ra + rb), ta, tb,
-                                mean[a], mean[b]);
+  const double S0 = cell.face_area(ra + rb);
+  return elastic.pair_energy<D>(p.h, elastic.law(ta, tb, ra, rb), S0, ta, tb, mean[a], mean[b]) +
+      elastic.core_energy(ta, tb, S0, ra + rb, p.r / (ra + rb));
 }
 
 /* ----------------------------------------------------------------------
