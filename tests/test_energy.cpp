@@ -27,6 +27,19 @@ std::string plastic_file()
   return repo_dir() + "/tests/data/plastic.mca";
 }
 
+// two automata along x in a 2D box, a at 0 (type 1), b at x (type tb; the same type makes
+// them linked, types 1 and 2 a contact); pair: the pair_style mca options; mats: the
+// materials of types 1 and 2
+std::string two_automata(double x, const std::string &pair, const std::string &mats, int tb = 2)
+{
+  return "units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
+         "comm_modify vel yes\nregion box block -0.01 0.01 -0.01 0.01 -0.0005 0.0005 units "
+         "box\ncreate_box 2 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms " +
+      std::to_string(tb) + " single " + num(x) + " 0 0 units box\nset type * diameter " + num(D) +
+      "\nneighbor 1.0e-4 nsq\npair_style mca packing hex " + pair + "\npair_coeff * * " +
+      elastic_file() + " " + mats + "\nfix 2 all enforce2d\n";
+}
+
 // Stored energy of a uniformly strained block against the continuum: G e:e + lambda theta^2 / 2
 // per volume for the applied small strain (plane strain in 2D: eps_zz = 0), on the interior
 // automata (per-atom energy, compute pe/atom: half of each pair and the automaton's own part)
@@ -85,19 +98,13 @@ TEST(StoredEnergy, released_contact_and_dropped_link_leave_nothing)
 {
   for (const bool linked : {false, true}) {
     Sim sim(MPI_COMM_SELF);
-    // two automata of different types along x: a contact (NU33 VISC has an interface, no
-    // initial links) or a link (the same type)
-    sim.cmd("units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
-            "comm_modify vel yes\nregion box block -0.01 0.01 -0.01 0.01 -0.0005 0.0005 units "
-            "box\ncreate_box 2 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms " +
-            std::string(linked ? "1" : "2") + " single " + num(D) +
-            " 0 0 units box\nset type * diameter " + num(D) +
-            "\nneighbor 1.0e-4 nsq\npair_style mca packing hex cutoff 1.5\npair_coeff * * " +
-            elastic_file() +
-            " NU33 VISC\ntimestep 1.0e-8\ncompute s all mca/atom sxx syy szz\n"
+    // two automata along x: a contact (NU33 VISC has an interface, no initial links) or a
+    // link (the same type)
+    sim.cmd(two_automata(D, "cutoff 1.5", "NU33 VISC", linked ? 1 : 2) +
+            "timestep 1.0e-8\ncompute s all mca/atom sxx syy szz\n"
             "compute sz all reduce max c_s[3]\ncompute sn all reduce min c_s[3]\n"
             "compute sx all reduce min c_s[1]\nthermo_style custom step pe c_sx c_sz\n"
-            "group b id 2\nfix 2 all enforce2d\n");
+            "group b id 2\n");
     // press (contact) or stretch (link), then pull b away beyond the range
     const double v = linked ? 2.0 : -2.0;
     sim.cmd("velocity b set " + num(v) + " 0 0 units box\nfix mv b move linear " + num(v) +
@@ -121,18 +128,6 @@ TEST(StoredEnergy, released_contact_and_dropped_link_leave_nothing)
 // the distance alone with the energy S0 r0 M (s - r / r0)^2 / 2. A contact made at
 // r = 0.7 r0 starts stress-free, so with the core at 0.8 its force and energy are the core's
 // alone; at 0.85 r0 there is none.
-namespace {
-std::string two_automata(double s, double core)
-{
-  return "units si\ndimension 2\nboundary s s p\natom_style sphere\natom_modify map array\n"
-         "comm_modify vel yes\nregion box block -0.01 0.01 -0.01 0.01 -0.0005 0.0005 units "
-         "box\ncreate_box 2 box\ncreate_atoms 1 single 0 0 0 units box\ncreate_atoms 2 single " +
-      num(s * D) + " 0 0 units box\nset type * diameter " + num(D) +
-      "\nneighbor 1.0e-4 nsq\npair_style mca packing hex core " + num(core) + "\npair_coeff * * " +
-      elastic_file() +
-      " NU33 STIFF\ntimestep 1.0e-9\nfix 2 all enforce2d\nthermo_style custom step pe ke\n";
-}
-}    // namespace
 
 TEST(Core, force_and_energy_are_the_closed_form)
 {
@@ -142,7 +137,8 @@ TEST(Core, force_and_energy_are_the_closed_form)
   const double M = 2 * M1 * M2 / (M1 + M2), S0 = D * D / std::sqrt(3.0);
   for (const double s : {0.7, 0.85}) {
     Sim sim(MPI_COMM_SELF);
-    sim.cmd(two_automata(s, 0.8) + "run 0");
+    sim.cmd(two_automata(s * D, "core 0.8", "NU33 STIFF") +
+            "timestep 1.0e-9\nthermo_style custom step pe ke\nrun 0");
     const double gap = (s < 0.8) ? 0.8 - s : 0.0;
     const double F = S0 * M * gap, W = 0.5 * S0 * D * M * gap * gap;
     std::printf("[ core ] r = %.2f r0: force on a %.8g N (closed form %.8g), pe %.8g J (%.8g)\n", s,
@@ -162,8 +158,9 @@ TEST(Core, head_on_rebound_conserves_energy)
   double smin[2];
   for (const int with_core : {0, 1}) {
     Sim sim(MPI_COMM_SELF);
-    sim.cmd(two_automata(1.0, with_core ? 0.8 : 0.0) +
-            "fix 1 all nve/sphere\ngroup a id 1\ngroup b id 2\nvelocity a set 1000 0 0 units "
+    sim.cmd(two_automata(D, with_core ? "core 0.8" : "core 0", "NU33 STIFF") +
+            "timestep 1.0e-9\nthermo_style custom step pe ke\nfix 1 all nve/sphere\ngroup a id "
+            "1\ngroup b id 2\nvelocity a set 1000 0 0 units "
             "box\nvelocity b set -1000 0 0 units box\nrun 0");
     const double ke0 = sim.eval("ke");
     double s = 1.0, lo = 1.0;

@@ -174,10 +174,12 @@ MCA_HOT_LOOP void PairMCA::force_loop(const PairArrays &A, bool strain, bool dis
       const double r0 = A.radius[p.a] + A.radius[p.b];
       const double sc = elastic.core_stress(A.type[p.a], A.type[p.b], p.r / r0);
       if (sc != 0.0) {
-        const double Fc[3] = {A.face * r0 * r0 * sc * n[0], A.face * r0 * r0 * sc * n[1],
-                              D == 3 ? A.face * r0 * r0 * sc * n[2] : 0.0};
-        apply_pair_force<D, false>(A, p, n, Fc, qa, qb);
-        for (int d = 0; d < 3; d++) F[d] += Fc[d];
+        const double fs = A.face * r0 * r0 * sc;
+        for (int d = 0; d < D; d++) {
+          if (p.a < A.nforced) A.f[p.a][d] += fs * n[d];
+          if (p.b < A.nforced) A.f[p.b][d] -= fs * n[d];
+          F[d] += fs * n[d];
+        }
       }
     }
     // virial: force on a, x_a - x_b
