@@ -36,18 +36,19 @@ add_test(NAME mca_energy COMMAND test_energy)
 add_test(NAME mca_thermal COMMAND test_thermal)
 # the 3D weld's invariance tests are long runs: in the normal suite, not under the sanitizer
 # (their code paths, the 3D pair and a tool program, are under it in ParallelTool.* and
-# Dim/Parallel.*). Its 1-rank newton on/off comparison runs in mca_parallel_np1; on 2 and 4
-# ranks it is run by hand (mpirun -np 2 test_parallel --gtest_filter=ParallelFSW3D.*: it
-# passes; one run of the suite on a machine loaded with six busy processes hung there once,
-# not reproduced since)
+# Dim/Parallel.*): 1 rank newton on/off in mca_parallel_np1, 1 and 2 ranks in
+# mca_parallel_np2; 4 ranks by hand (mpirun -np 4 test_parallel
+# --gtest_filter=ParallelFSW3D.*), as 4 ranks on the suite's 2 cores take long
 if(MCA_SANITIZE)
   set(_np1 "-ParallelFSW3D.*")
+  set(_np2 "-ParallelFSW3D.*")
   add_test(NAME mca_restart COMMAND test_reliability --gtest_filter=Restart.*-Restart.fsw3d*)
 else()
   set(_np1 "*")
+  set(_np2 "*")
   add_test(NAME mca_restart COMMAND test_reliability --gtest_filter=Restart.*)
 endif()
-set(_npn "-ParallelFSW3D.*")
+set(_np4 "-ParallelFSW3D.*")
 if(NOT MCA_SANITIZE)
   # memory growth is not measurable under ASan: its quarantine keeps every freed block (the
   # FSW deck's equal-style variables allocate in LAMMPS's Variable each step); the pair and
@@ -56,9 +57,11 @@ if(NOT MCA_SANITIZE)
 endif()
 add_test(NAME mca_parallel_np1 COMMAND test_parallel --gtest_filter=${_np1})
 add_test(NAME mca_parallel_np2 COMMAND ${MPI_RUN} -np 2 $<TARGET_FILE:test_parallel>
-  --gtest_filter=${_npn})
+  --gtest_filter=${_np2})
+# (a hang ends as a failure, not as the CI's time limit)
+set_tests_properties(mca_parallel_np2 PROPERTIES TIMEOUT 1800)
 add_test(NAME mca_parallel_np4 COMMAND ${MPI_RUN} -np 4 $<TARGET_FILE:test_parallel>
-  --gtest_filter=${_npn})
+  --gtest_filter=${_np4})
 file(GLOB MCA_YAML ${CMAKE_CURRENT_SOURCE_DIR}/force-styles/*.yaml)
 foreach(_y ${MCA_YAML})
   get_filename_component(_n ${_y} NAME_WE)

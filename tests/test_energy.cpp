@@ -202,7 +202,7 @@ TEST(Dissipation, coulomb_slip_work_is_mu_N_x)
 }
 
 // A block set stretching by its initial velocity yields, undamped: kinetic + stored + plastic
-// dissipation (compute mca/energy) stays constant. Measured: 0.67% of the dissipation (the
+// dissipation (compute mca/energy) stays constant. Measured: 0.37% of the dissipation (the
 // J2 work sigma_pl d eps_pl of the automata, Plasticity.energy_balance: 1.5%); what remains is
 // the stored energy's inexactness in the non-uniform field (Conservation.V8_energy_drift).
 TEST(Dissipation, plastic_block_balances)
@@ -228,6 +228,99 @@ TEST(Dissipation, plastic_block_balances)
               k0, wpl, sim.eval("f_plast"), worst, 100 * worst / wpl);
   EXPECT_GT(wpl, 0.2 * k0);
   EXPECT_LT(worst, 0.01 * wpl);
+}
+
+// The tallies of the corrections are the stored energy's exact drop. A block bent and sheared
+// elastically far past yield, at rest, then one step with plasticity on: the radial return
+// relaxes it at once, and kinetic + stored + dissipated energy is what was stored before, to
+// the step's O(dt^2) (measured -0.18% of the dissipation in 2D, -0.045% at half the step;
+// -0.08% in 3D). The corrections also move the automata's mean stresses (the mean rule, the 2D
+// plastic sigma_zz), which changes every pair's mean-stress part and the automata's own
+// energy; without that part of the tally the 3D block is off by +1.3%.
+double correction_step_error(int dim)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd((dim == 2 ? hex_block_2d(12, 25, D) : fcc_block_3d(5, 5, 5, D)) +
+          "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + plastic_file() +
+          " BILIN BILIN\ntimestep 1.0e-8\n" + (dim == 2 ? "fix 2 all enforce2d\n" : ""));
+  std::string c[3];
+  const char *xyz[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; k++)
+    c[k] = num(0.5 *
+               (sim.eval(std::string("bound(all,") + xyz[k] + "min)") +
+                sim.eval(std::string("bound(all,") + xyz[k] + "max)")));
+  // dilation, shear and a bend over T = 1e-5 s (1000 steps)
+  const std::string X = "(f_x0[1]-" + c[0] + ")", Y = "(f_x0[2]-" + c[1] + ")",
+                    Z = "(f_x0[3]-" + c[2] + ")";
+  sim.cmd("fix x0 all store/state 0 x y z\nvariable vx atom (4e-3*" + X + "+3e-3*" + Y + "+0.3*" +
+          Y + "^2)/1.0e-5\nvariable vy atom (-1e-3*" + Y + "+2e-3*" + X + "+0.2*" + X +
+          "^2)/1.0e-5\nvariable vz atom 2e-3*" + Z +
+          "/1.0e-5\nvariable dx atom time*v_vx\nvariable dy atom time*v_vy\nvariable dz atom "
+          "time*v_vz\n" +
+          (dim == 3 ? "fix mv all move variable v_dx v_dy v_dz v_vx v_vy v_vz\n"
+                    : "fix mv all move variable v_dx v_dy NULL v_vx v_vy NULL\n") +
+          "compute en all mca/energy\ncompute k all ke\ncompute re all erotate/sphere\n"
+          "thermo_style custom step pe c_en[6]\nrun 1000\nunfix mv\nvelocity all set 0 0 0\n"
+          "fix 1 all nve/sphere\nrun 0");
+  const double e0 = sim.eval("pe+c_en[6]");
+  sim.cmd("fix plast all mca/plasticity\nthermo_style custom step pe c_k c_re c_en[6]\nrun 1");
+  const double dis = sim.eval("c_en[6]");
+  const double e1 = sim.eval("c_k+c_re+pe+c_en[6]");
+  std::printf("[ correction step %dD ] stored before %.6g J; after: kinetic %.3g J, stored %.6g "
+              "J, dissipated %.6g J: off by %+.4f%% of the dissipation\n",
+              dim, e0, sim.eval("c_k+c_re"), sim.eval("pe"), dis, 100 * (e1 - e0) / dis);
+  EXPECT_GT(dis, 0.2 * e0);
+  return (e1 - e0) / dis;
+}
+
+TEST(Dissipation, correction_step_tallies_the_exact_energy_drop)
+{
+  EXPECT_NEAR(correction_step_error(2), 0.0, 0.003);
+  EXPECT_NEAR(correction_step_error(3), 0.0, 0.003);
+}
+
+// Plastic flow in an isochoric pure shear: a periodic block, pressed hydrostatically to about
+// 600 MPa (3D; 2D plane strain 0.3% biaxial), then sheared by the box (fix deform, true strain
+// rate 2000 /s) to a true strain of 0.14 with perfect plasticity past 1%. The box's work,
+// -P:D V dt summed each step, is kinetic + stored + dissipated energy. Measured -0.8% (2D) and
+// -0.14% (3D) of the work; with the current contact arm as the weight of d theta instead of
+// the pair law's share (doc/pair_mca.rst) -6.1% and -4.2%: the stretched faces' extra weight
+// adds a volume change the flow does not have, and energy the stored energy does not hold.
+double isochoric_flow_error(int dim)
+{
+  Sim sim(MPI_COMM_SELF);
+  sim.cmd(std::string("units si\ndimension ") + (dim == 2 ? "2" : "3") +
+          "\nboundary p p p\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n" +
+          (dim == 2
+               ? "lattice hex " + num(D) + "\nregion box block 0 10 0 6 -0.5 0.5\n"
+               : "lattice fcc " + num(D * std::sqrt(2.0)) + "\nregion box block 0 5 0 5 0 5\n") +
+          "create_box 2 box\ncreate_atoms 1 box\nset type 1 diameter " + num(D) +
+          "\nneighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + plastic_file() +
+          " BILIN BILIN\nfix 1 all nve/sphere\n" + (dim == 2 ? "fix 2 all enforce2d\n" : "") +
+          "timestep 1.0e-8\ncompute en all mca/energy\ncompute k all ke\ncompute re all "
+          "erotate/sphere\ncompute p all pressure NULL virial\nthermo_style custom step pe\n" +
+          (dim == 2 ? "fix d all deform 1 x trate -300 y trate -300 remap v\n"
+                    : "fix d all deform 1 x trate -300 y trate -300 z trate -300 remap v\n") +
+          "run 1000\nunfix d\nfix plast all mca/plasticity\nvariable pw equal "
+          "-(c_p[1]-c_p[2])*2000*vol\nfix wk all ave/time 1 1 1 v_pw ave running\nrun 0");
+  const double e0 = sim.eval("c_k+c_re+pe+c_en[6]"), t0 = sim.eval("time");
+  const double p0 = -(sim.eval("c_p[1]") + sim.eval("c_p[2]")) / 2.0;
+  sim.cmd("fix d all deform 1 x trate 2000 y trate -2000 remap v\nthermo_style custom step pe "
+          "c_en[6] f_wk\nrun 7000");
+  const double w = sim.eval("f_wk") * (sim.eval("time") - t0);
+  const double de = sim.eval("c_k+c_re+pe+c_en[6]") - e0;
+  std::printf("[ isochoric flow %dD ] mean stress after pressing %.3g Pa (2D: per length, N/m); "
+              "box work %.5g J, kinetic + stored + "
+              "dissipated %.5g J (plastic %.5g J, J2 work %.5g J): off by %+.3f%% of the work\n",
+              dim, p0, w, de, sim.eval("c_en[2]"), sim.eval("f_plast"), 100 * (w - de) / w);
+  EXPECT_GT(sim.eval("c_en[6]"), 0.5 * w);
+  return (w - de) / w;
+}
+
+TEST(Dissipation, isochoric_plastic_flow_balances)
+{
+  EXPECT_NEAR(isochoric_flow_error(2), 0.0, 0.015);
+  EXPECT_NEAR(isochoric_flow_error(3), 0.0, 0.015);
 }
 
 // The rigid tool moves the pair with its chord velocity: a ring of automata linked to a

@@ -41,6 +41,19 @@ namespace MCA_NS {
     qb = pb * s;
   }
 
+  // the normal traction of a record's two parts per face area (the contact part carries
+  // compression only), and the fraction of the face that carries none (the contact part of
+  // a stretched pair): the face's share of its automata's tensor (7) and ligament
+  inline double record_normal(const double *h)
+  {
+    const double k = h[H_KLINK], s = h[H_SIGMA];
+    return k * s + (1.0 - k) * (s < 0.0 ? s : 0.0);
+  }
+  inline double record_lost(const double *h)
+  {
+    return (h[H_SIGMA] > 0.0 && h[H_KLINK] < 1.0) ? 1.0 - h[H_KLINK] : 0.0;
+  }
+
   class ElasticLaw {
    public:
     // per-type moduli from the type -> material map (index 1..ntypes)

@@ -86,10 +86,11 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
 
   nmax = 0;
   de = stress = counts = nullptr;
-  dtheta = emean = lmean = invvol = Mfac = smean = nullptr;
+  dtheta = emean = lmean = mfin = ffrac = invvol = Mfac = smean = nullptr;
   wdis = nullptr;
   hq = hsurf = nullptr;
   lig = nullptr;
+  mshift = nullptr;
   tens = nullptr;
   depsv = dwv = tseq = nullptr;
   hot = nullptr;
@@ -131,6 +132,9 @@ void PairMCA::destroy_scratch()
   memory->destroy(emean);
   memory->destroy(lig);
   memory->destroy(lmean);
+  memory->destroy(mshift);
+  memory->destroy(mfin);
+  memory->destroy(ffrac);
   memory->destroy(wdis);
   memory->destroy(hq);
   memory->destroy(hsurf);
@@ -559,6 +563,9 @@ void PairMCA::grow_scratch()
   memory->create(emean, nmax, "pair:mca:emean");
   memory->create(lig, nmax, "pair:mca:lig");
   memory->create(lmean, nmax, "pair:mca:lmean");
+  memory->create(mshift, nmax, NMEANSHIFT, "pair:mca:mshift");
+  memory->create(mfin, nmax, "pair:mca:mfin");
+  memory->create(ffrac, nmax, "pair:mca:ffrac");
   memory->create(wdis, nmax, NDISSIPATION, "pair:mca:wdis");
   memory->create(hq, 2 * nmax, "pair:mca:hq");
   memory->create(hsurf, 3 * nmax, "pair:mca:hsurf");
@@ -629,6 +636,7 @@ template <int D> void PairMCA::step(bool update_state, bool staged)
     atom_stage();
     correction_pass<D>();
     if (bond) fracture_pass<D>();
+    mean_shift_pass<D>();
   } else {
     force_pass<D>(update_state);
   }
@@ -772,11 +780,11 @@ void *PairMCA::extract(const char *str, int &dim)
 double PairMCA::memory_usage()
 {
   // per-automaton scratch: de, stress, tens (6 each), counts (4), wdis (4), hq and hsurf (5),
-  // lig, dtheta, emean, lmean, invvol, Mfac, smean, depsv, dwv, tseq, hot; per-pair scratch: the active pairs, their
-  // contact-point velocities and (3D) twists, and (staged step) their automata and the list
-  // of the partly linked ones
-  const double atoms =
-      static_cast<double>(nmax) * ((6 + 6 + 6 + 4 + 4 + 5 + 10) * sizeof(double) + sizeof(char));
+  // mshift (5), lig, dtheta, emean, lmean, mfin, ffrac, invvol, Mfac, smean, depsv, dwv, tseq,
+  // hot; per-pair scratch: the active pairs, their contact-point velocities and (3D) twists,
+  // and (staged step) their automata and the list of the partly linked ones
+  const double atoms = static_cast<double>(nmax) *
+      ((6 + 6 + 6 + 4 + 4 + 5 + 5 + 12) * sizeof(double) + sizeof(char));
   const double pairs = static_cast<double>(pair_h.capacity()) * sizeof(double *) +
       static_cast<double>(geometry2.capacity()) * sizeof(PairGeometry<2>) +
       static_cast<double>(geometry3.capacity()) * sizeof(PairGeometry<3>) +

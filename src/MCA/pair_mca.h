@@ -13,10 +13,11 @@
                         step and d theta of each automaton      pair_mca_kinematic.cpp
      force_pass()       fused step: increments (5)-(6), forces, torques
                                                                pair_mca_force.cpp
-     increment_pass(), atom_stage(), correction_pass(), fracture_pass()
-                        staged step (plasticity or bonds): trial increments and
+     increment_pass(), atom_stage(), correction_pass(), fracture_pass(),
+     mean_shift_pass()  staged step (plasticity or bonds): trial increments and
                         tensors (7), radial return (8), pair corrections and link
-                        kinetics (9)-(12)                       pair_mca_staged.cpp
+                        kinetics (9)-(12), the tally of the mean stresses they
+                        moved                                   pair_mca_staged.cpp
      finish_atoms()     dissipation, eps_eq, store              pair_mca_force.cpp
      energy_pass()      stored energy (energy steps)            pair_mca_output.cpp
    heat_pass()        the pairs' heat flow (fix mca/thermal)   pair_mca_thermal.cpp
@@ -193,6 +194,11 @@ class PairMCA : public Pair {
   double *lig;              // face area of the pairs that does not carry their normal traction
                             // (the contact part of a stretched pair; ligament_fraction)
   double *lmean;            // ligament mean stress of the trial tensor (staged step)
+  double **mshift;          // the corrections' changes of each automaton's tensor (7) trace
+                            // (face moments) and lost face area, per channel (MeanShift),
+                            // and of its plane-strain sigma_zz (staged step)
+  double *mfin;             // ligament mean stress of the final tensor (staged step)
+  double *ffrac;            // the share of fracture in the change lmean -> mfin
   double **wdis;            // this step's dissipation of the pairs, per channel (Dissipation), J
   double *hq, *hsurf;       // fix mca/thermal: rows of {T, this step's heat flow of the pairs
                             // (W)} (one cache line for both), covered face vector (3 each)
@@ -209,6 +215,10 @@ class PairMCA : public Pair {
   bigint ncompute = 0;      // compute() calls
   bigint ncounted = -1;     // the call whose pairs the store's counts are of
   bigint nstressed = -1;    // the same for the store's stress tensor
+
+  // the columns of mshift: channel 0 the plastic correction (and the contact limit), 1 the
+  // link kinetics
+  enum MeanShift { MS_TRACE = 0, MS_LOST = 2, MS_ZZ = 4, NMEANSHIFT = 5 };
 
   // One communication stage: the per-atom arrays it carries (rows of a width, contiguous as
   // memory->create makes them), in order; a reverse stage adds the ghosts' values to the
@@ -383,6 +393,10 @@ class PairMCA : public Pair {
   template <int D> void force_pass(bool update_state);
   template <int D> void correction_pass();
   template <int D> void fracture_pass();
+  template <int D> void mean_shift_pass();
+  template <int D>
+  void note_mean_shift(const PairArrays &A, const ActivePair<D> &p, const double *h0, int channel);
+  double shifted_mean(int i, double trace, double zz, double lost) const;
   template <int D>
   void correct_force(const PairArrays &A, const ActivePair<D> &p, const double *n, const double *vt,
                      const double *Ft, double qa, double qb);
@@ -431,6 +445,7 @@ class PairMCA : public Pair {
   template <int D> void energy_pass();
   template <int D> void add_ligament_share(const PairArrays &A, const ActivePair<D> &p) const;
   double ligament_fraction(int i) const;
+  double ligament_fraction(int i, double lost) const;
   double ligament_mean(int i, double mean) const;
   template <int D> double pair_energy_now(const ActivePair<D> &p, const double *mean) const;
   template <int D>

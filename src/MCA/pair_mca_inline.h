@@ -111,10 +111,10 @@ inline void PairMCA::apply_pair_force(const PairArrays &A, const ActivePair<D> &
 template <int D>
 inline void PairMCA::add_ligament_share(const PairArrays &A, const ActivePair<D> &p) const
 {
-  const double klink = p.h[MCA_NS::H_KLINK];
-  if (!(p.h[MCA_NS::H_SIGMA] > 0.0 && klink < 1.0)) return;
+  const double lost_part = MCA_NS::record_lost(p.h);
+  if (lost_part == 0.0) return;
   const double r0 = A.radius[p.a] + A.radius[p.b];
-  const double lost = A.face * r0 * r0 * (1.0 - klink);
+  const double lost = A.face * r0 * r0 * lost_part;
   A.lig[p.a] += lost;
   A.lig[p.b] += lost;
 }
@@ -124,8 +124,14 @@ inline void PairMCA::add_ligament_share(const PairArrays &A, const ActivePair<D>
 // faces do not count), a stretched pair's contact part counts as lost
 inline double PairMCA::ligament_fraction(int i) const
 {
+  return ligament_fraction(i, lig[i]);
+}
+
+// the same with a lost face area of lost
+inline double PairMCA::ligament_fraction(int i, double lost) const
+{
   const double d = 2.0 * atom->radius[i];
-  const double phi = 1.0 - lig[i] / (MCA_NS::packing_coordination(packing) * cell.face_area(d));
+  const double phi = 1.0 - lost / (MCA_NS::packing_coordination(packing) * cell.face_area(d));
   return phi > 0.0 ? phi : 0.0;
 }
 
@@ -173,11 +179,7 @@ inline double PairMCA::modification_work(const PairArrays &A, const ActivePair<D
   const double *h = p.h;
   // the traction per face area of the record's two parts (ContactLaw::force without the
   // viscous term, which does not change): normal, and tangential components
-  auto normal = [](const double *r) {
-    const double k = r[H_KLINK], s = r[H_SIGMA];
-    return k * s + (1.0 - k) * (s < 0.0 ? s : 0.0);
-  };
-  double w = (normal(h0) - normal(h)) * tv.dr;
+  double w = (record_normal(h0) - record_normal(h)) * tv.dr;
   double dl[3];
   if (D == 2)
     dl[0] = -(tv.v[0] * A.dt) * p.n[1] + (tv.v[1] * A.dt) * p.n[0];

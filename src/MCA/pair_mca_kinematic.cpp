@@ -154,15 +154,22 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
    the motion of this step's pairs over the step (pair_motion: elongation increment,
    contact-point velocity, 3D twist, kept for the increments (5)-(6)) and from it the
    volumetric strain increments. d theta = tr de: the tangential part of de (7) has no trace,
-   so the elongation is all it needs: d theta_i = (1/Omega_i) sum_j S0 q_ij dr / r0, with the
-   contact arms q = p r / (pa + pb) of contact_arms(). A loop of its own (each pair's chain
-   of sqrt and divisions is long, and short loop bodies let the processor overlap more pairs),
-   over the pairs k0 <= k < k1, a block the kinematic pass has just found (for_pair_blocks)
+   so the elongation is all it needs. Each face moves by its automaton's share of the
+   elongation, w_a dr with the weight w_a of the pair law (5) (ElasticLaw::pair_law; r_a / r0
+   for automata of one material), so the cell's volume changes by
+   d theta_i = (1/Omega_i) sum_j S0 w_ij dr: face area times the face's displacement. It is
+   also the weight of the pair's mean-stress part in the stored energy
+   (ElasticLaw::pair_energy), with which the increments (5) conserve it; the current contact
+   arm instead (q / r0 dr) gives a stretched face more weight and a volume change to an
+   isochoric flow (doc/Howto_mca.rst, "Energy"). A loop of its own (each pair's chain of sqrt
+   and divisions is long, and short loop bodies let the processor overlap more pairs), over
+   the pairs k0 <= k < k1, a block the kinematic pass has just found (for_pair_blocks)
 ------------------------------------------------------------------------- */
 
 template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
 {
   const double *radius = atom->radius;
+  const int *type = atom->type;
   const double *vx = atom->v[0], *wx = atom->omega[0];    // (rows of 3)
   const double dt = update->dt;
   const double face = cell.face;
@@ -175,7 +182,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
   // (no two pairs share an output: vectorised, gathers of the automata's rows), then their
   // face shares into d theta in the pairs' order (the same sums as one loop: bitwise)
   constexpr size_t chunk = 256;
-  double wqa[chunk], wqb[chunk];
+  double wdr[chunk];
   for (size_t c0 = k0; c0 < k1; c0 += chunk) {
     const size_t c1 = MIN(c0 + chunk, k1);
 #if defined(__GNUC__) && !defined(__clang__)
@@ -196,17 +203,17 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
       const double dv[3] = {vb[0] - va[0], vb[1] - va[1], D == 3 ? vb[2] - va[2] : 0.0};
       const double rm = mid_step_length<D>(n, r, dv, dt);
       const double sm = rm * pinv;
-      // S0 / r0 = face r0
       double twist;
-      const double w = face * r0 *
+      // S0 dr (S0 = face r0^2)
+      wdr[k - c0] = face * r0 * r0 *
           pair_motion<D>(n, r, 1.0 / rm, va, vb, wa, wb, pa * sm, pb * sm, dt, tvs[k], twist);
       if (D == 3) tw[k] = twist;
-      wqa[k - c0] = w * (pa * (r * pinv));
-      wqb[k - c0] = w * (pb * (r * pinv));
     }
     for (size_t k = c0; k < c1; k++) {
-      dtheta[pat[k].a] += wqa[k - c0];    // (1/Omega once per automaton, kinematic_pass)
-      dtheta[pat[k].b] += wqb[k - c0];
+      const int a = pat[k].a, b = pat[k].b;
+      const PairLaw law = elastic.law(type[a], type[b], radius[a], radius[b]);
+      dtheta[a] += wdr[k - c0] * law.wa;    // (1/Omega once per automaton, kinematic_pass)
+      dtheta[b] += wdr[k - c0] * law.wb;
     }
   }
 }

@@ -2,7 +2,8 @@
    MCA package for LAMMPS: pair mca, the staged step (plasticity or bonds) after its
    trial pass (pair_mca_force.cpp): per automaton the radial return (8); per pair the
    plastic correction and the link kinetics (9)-(12), with the force corrections of
-   the pairs they changed; the kinetic debonding of the pairs that fracture.
+   the pairs they changed; the kinetic debonding of the pairs that fracture; the tally of
+   the automata's mean stresses the corrections moved.
 ------------------------------------------------------------------------- */
 
 #include "pair_mca_inline.h"
@@ -15,6 +16,8 @@
 #include "update.h"
 
 #include <algorithm>
+#include <climits>
+#include <cmath>
 #include <mpi.h>
 
 using namespace LAMMPS_NS;
@@ -36,14 +39,16 @@ inline void PairMCA::plastic_correction(const PairArrays &A, const ActivePair<D>
   double h0[nhistory<D>()];
   std::copy_n(h, nhistory<D>(), h0);
   PlasticModel::pair_correction<D>(h, Ma, Mb, smean[p.a], smean[p.b]);
+  note_mean_shift<D>(A, p, h0, 0);
   const double w = modification_work<D>(A, p, h0, lmean, tv);
   const double fa = (1.0 - Ma) / ((1.0 - Ma) + (1.0 - Mb));
   A.wdis[p.a][W_PLAS] += fa * w;
   A.wdis[p.b][W_PLAS] += (1.0 - fa) * w;
   if (h[H_KLINK] < 1.0) {
     std::copy_n(h, nhistory<D>(), h0);
-    if (contact.limit<D>(h, A.type[p.a], A.type[p.b]))
-      add_dissipation(A, p.a, p.b, W_FRIC, modification_work<D>(A, p, h0, lmean, tv));
+    const bool slipped = contact.limit<D>(h, A.type[p.a], A.type[p.b]);
+    note_mean_shift<D>(A, p, h0, 0);
+    if (slipped) add_dissipation(A, p.a, p.b, W_FRIC, modification_work<D>(A, p, h0, lmean, tv));
   }
 }
 
@@ -59,7 +64,108 @@ inline void PairMCA::set_link_tallied(const PairArrays &A, const ActivePair<D> &
   double h0[nhistory<D>()];
   std::copy_n(p.h, nhistory<D>(), h0);
   BondModel::set_link<D>(p.h, k1);
+  note_mean_shift<D>(A, p, h0, 1);
   add_dissipation(A, p.a, p.b, W_FRAC, modification_work<D>(A, p, h0, lmean, tv));
+}
+
+/* ----------------------------------------------------------------------
+   a change of a pair's record (h0 before it) moves both automata's mean stresses: its
+   normal traction in their tensors (7) and its lost face area (ligament_fraction), noted
+   in mshift for mean_shift_pass under channel (MeanShift)
+------------------------------------------------------------------------- */
+
+template <int D>
+inline void PairMCA::note_mean_shift(const PairArrays &A, const ActivePair<D> &p, const double *h0,
+                                     int channel)
+{
+  const double dn = record_normal(p.h) - record_normal(h0);
+  const double dl = record_lost(p.h) - record_lost(h0);
+  if (dn == 0.0 && dl == 0.0) return;
+  const double ra = A.radius[p.a], rb = A.radius[p.b];
+  const double S0 = A.face * (ra + rb) * (ra + rb);
+  double qa, qb;
+  contact_arms(p.h, ra, rb, p.r, qa, qb);
+  mshift[p.a][MS_TRACE + channel] += S0 * qa * dn;
+  mshift[p.b][MS_TRACE + channel] += S0 * qb * dn;
+  mshift[p.a][MS_LOST + channel] += S0 * dl;
+  mshift[p.b][MS_LOST + channel] += S0 * dl;
+}
+
+/* ----------------------------------------------------------------------
+   the ligament mean stress of automaton i after changes of its tensor's face-moment trace,
+   its plane-strain sigma_zz and its lost face area: the mean the stored energy sees
+   (energy_pass) once the corrections are made
+------------------------------------------------------------------------- */
+
+double PairMCA::shifted_mean(int i, double trace, double zz, double lost) const
+{
+  const int t = atom->type[i];
+  // 2D: sigma_zz = nu (sigma_xx + sigma_yy) + its plastic part follows the in-plane trace
+  const double c = (domain->dimension == 2) ? 1.0 + elastic.nu_zz[t] : 1.0;
+  const double mean = smean[i] + (c * trace * invvol[i] + zz) / 3.0;
+  const double l = lig[i] + lost;
+  if (l == 0.0) return mean;
+  const double phi = ligament_fraction(i, l);
+  return phi > 0.0 ? mean / phi : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   staged pass 3: the corrections' tallies are each pair's energy drop at the trial mean
+   stresses (modification_work); they also moved the automata's mean stresses (mshift), and
+   with them every pair's mean-stress part and each automaton's own energy (eq. of
+   ElasticLaw::pair_energy, automaton_energy). That change is tallied here, so that the
+   tallies are the stored energy's exact drop from the trial state to the final one. It goes
+   to the channels by their shares of the change of the mean.
+------------------------------------------------------------------------- */
+
+template <int D> void PairMCA::mean_shift_pass()
+{
+  const int nlocal = atom->nlocal;
+  if (force->newton_pair) reverse(CommStage().add(flat(mshift), NMEANSHIFT));
+  const int *type = atom->type;
+  for (int i = 0; i < nlocal; i++) {
+    const double *m = mshift[i];
+    mfin[i] = lmean[i];
+    ffrac[i] = 0.0;
+    if (m[0] == 0.0 && m[1] == 0.0 && m[2] == 0.0 && m[3] == 0.0 && m[4] == 0.0) continue;
+    const double lost = m[MS_LOST] + m[MS_LOST + 1];
+    mfin[i] = shifted_mean(i, m[MS_TRACE] + m[MS_TRACE + 1], m[MS_ZZ], lost);
+    const double dpl = std::fabs(shifted_mean(i, m[MS_TRACE], m[MS_ZZ], m[MS_LOST]) - lmean[i]);
+    const double dfc = std::fabs(shifted_mean(i, m[MS_TRACE + 1], 0.0, m[MS_LOST + 1]) - lmean[i]);
+    ffrac[i] = (dpl + dfc > 0.0) ? dfc / (dpl + dfc) : 0.0;
+    const double vol = cell_volume(i);
+    const double e = elastic.automaton_energy(ligament_fraction(i) * vol, type[i], lmean[i]) -
+        elastic.automaton_energy(ligament_fraction(i, lig[i] + lost) * vol, type[i], mfin[i]);
+    wdis[i][W_PLAS] += (1.0 - ffrac[i]) * e;
+    wdis[i][W_FRAC] += ffrac[i] * e;
+  }
+  forward(CommStage().add(mfin, 1).add(ffrac, 1));
+  const int nforced = force->newton_pair ? INT_MAX : nlocal;
+  const PairStreams<D> ap = pairs<D>();
+  const double face = cell.face;
+  for (size_t k = 0; k < nactive; k++) {
+    const int a = pair_atoms[k].a, b = pair_atoms[k].b;
+    if (mfin[a] == lmean[a] && mfin[b] == lmean[b]) continue;
+    const ActivePair<D> p = ap[k];
+    const int ta = type[a], tb = type[b];
+    const double ra = atom->radius[a], rb = atom->radius[b];
+    const PairLaw law = elastic.law(ta, tb, ra, rb);
+    const double S0 = face * (ra + rb) * (ra + rb);
+    const double e = elastic.pair_energy<D>(p.h, law, S0, ta, tb, lmean[a], lmean[b]) -
+        elastic.pair_energy<D>(p.h, law, S0, ta, tb, mfin[a], mfin[b]);
+    // to each automaton by its share of the change of the pair's mean-stress part
+    const double sa = std::fabs(law.wa * elastic.cmean[ta] * (mfin[a] - lmean[a]));
+    const double sb = std::fabs(law.wb * elastic.cmean[tb] * (mfin[b] - lmean[b]));
+    const double fa = (sa + sb > 0.0) ? sa / (sa + sb) : 0.5;
+    if (a < nforced) {
+      wdis[a][W_PLAS] += fa * e * (1.0 - ffrac[a]);
+      wdis[a][W_FRAC] += fa * e * ffrac[a];
+    }
+    if (b < nforced) {
+      wdis[b][W_PLAS] += (1.0 - fa) * e * (1.0 - ffrac[b]);
+      wdis[b][W_FRAC] += (1.0 - fa) * e * ffrac[b];
+    }
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -113,6 +219,7 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
   const int twod = (domain->dimension == 2);
   if (plastic) plastic->begin_step(update->ntimestep);
   nhot = 0;
+  if (nall) std::fill_n(mshift[0], static_cast<size_t>(NMEANSHIFT) * nall, 0.0);
   // in blocks of automata: first the trial tensors and their von Mises stresses (and the
   // equivalent strain increments), in a loop of their own (a short body: the processor
   // overlaps the square roots of many automata), then the return; the block's rows stay
@@ -137,7 +244,11 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
           : 1.0;
       smean[i] = tensor_mean(ti);    // the return keeps the mean
       lmean[i] = ligament_mean(i, smean[i]);
-      if (twod) s[i][S_ZZPL] = ti[2] - elastic.sigma_zz(type[i], ti[0], ti[1], 0.0);
+      if (twod) {
+        const double zp = ti[2] - elastic.sigma_zz(type[i], ti[0], ti[1], 0.0);
+        mshift[i][MS_ZZ] = zp - s[i][S_ZZPL];
+        s[i][S_ZZPL] = zp;
+      }
       if (bond) dwv[i] = si[S_DW];
       mark_hot(i);
     }
@@ -299,3 +410,5 @@ template void PairMCA::correction_pass<2>();
 template void PairMCA::correction_pass<3>();
 template void PairMCA::fracture_pass<2>();
 template void PairMCA::fracture_pass<3>();
+template void PairMCA::mean_shift_pass<2>();
+template void PairMCA::mean_shift_pass<3>();
