@@ -203,6 +203,21 @@ namespace MCA_NS {
           (2.0 * law.kt);
     }
 
+    // pair_energy at the automata's mean stresses ma0, mb0 less that at ma1, mb1 (the same
+    // record): with d = sB1 - sB0 the change of the mean-stress part, in closed form
+    // S0 d [k (2 (sigma - sB0) - d) + 2 (1 - k) sc] / (2 kt); the tangential terms cancel
+    double mean_shift_energy(const double *h, const PairLaw &law, double S0, int ta, int tb,
+                             double ma0, double mb0, double ma1, double mb1) const
+    {
+      const double klink = h[H_KLINK];
+      const double sigma = h[H_SIGMA];
+      const double sc = sigma < 0.0 ? sigma : 0.0;
+      const double sB0 = law.wa * cmean[ta] * ma0 + law.wb * cmean[tb] * mb0;
+      const double d = law.wa * cmean[ta] * (ma1 - ma0) + law.wb * cmean[tb] * (mb1 - mb0);
+      return S0 * d * (klink * (2.0 * (sigma - sB0) - d) + 2.0 * (1.0 - klink) * sc) /
+          (2.0 * law.kt);
+    }
+
     // mean-stress energy of an automaton of volume Omega and mean stress sigma_m:
     // Omega (K - 2G/3) theta^2 / 2 with theta = sigma_m / K (none for the rigid tool)
     double automaton_energy(double omega, int t, double sm) const

@@ -189,16 +189,18 @@ class PairMCA : public Pair {
                             // (add_face_moments; the tensor: tensor_from_moments)
   double **counts;          // linked pairs, contact pairs, linked area, all pairs area
   double *dtheta;           // volumetric strain increment (forward-communicated)
+  double *twoGa;            // 2G of each automaton's material (motion_pass: the faces' shares)
   double *emean;            // ligament mean stress of the final tensor (energy steps: the
                             // stored energy; forward-communicated)
   double *lig;              // face area of the pairs that does not carry their normal traction
                             // (the contact part of a stretched pair; ligament_fraction)
   double *lmean;            // ligament mean stress of the trial tensor (staged step)
   double **mshift;          // the corrections' changes of each automaton's tensor (7) trace
-                            // (face moments) and lost face area, per channel (MeanShift),
-                            // and of its plane-strain sigma_zz (staged step)
+                            // (face moments; the plane-strain sigma_zz as the trace that
+                            // moves the mean as much) and lost face area, per channel
+                            // (MeanShift; staged step)
   double *mfin;             // ligament mean stress of the final tensor (staged step)
-  double *ffrac;            // the share of fracture in the change lmean -> mfin
+  double *ffrac;            // the share of fracture in the change lmean -> mfin (-1: none)
   double **wdis;            // this step's dissipation of the pairs, per channel (Dissipation), J
   double *hq, *hsurf;       // fix mca/thermal: rows of {T, this step's heat flow of the pairs
                             // (W)} (one cache line for both), covered face vector (3 each)
@@ -218,7 +220,7 @@ class PairMCA : public Pair {
 
   // the columns of mshift: channel 0 the plastic correction (and the contact limit), 1 the
   // link kinetics
-  enum MeanShift { MS_TRACE = 0, MS_LOST = 2, MS_ZZ = 4, NMEANSHIFT = 5 };
+  enum MeanShift { MS_TRACE = 0, MS_LOST = 2, NMEANSHIFT = 4 };
 
   // One communication stage: the per-atom arrays it carries (rows of a width, contiguous as
   // memory->create makes them), in order; a reverse stage adds the ghosts' values to the
@@ -396,7 +398,7 @@ class PairMCA : public Pair {
   template <int D> void mean_shift_pass();
   template <int D>
   void note_mean_shift(const PairArrays &A, const ActivePair<D> &p, const double *h0, int channel);
-  double shifted_mean(int i, double trace, double zz, double lost) const;
+  double shifted_mean(int i, double trace, double lost) const;
   template <int D>
   void correct_force(const PairArrays &A, const ActivePair<D> &p, const double *n, const double *vt,
                      const double *Ft, double qa, double qb);

@@ -37,6 +37,8 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   double **firsthist = fix_history->firstvalue;
 
   for (int i = 0; i < nall; i++) dtheta[i] = 0.0;
+  if (update_state)
+    for (int i = 0; i < nall; i++) twoGa[i] = elastic.twoG[type[i]];
   if (nall) std::fill_n(wdis[0], static_cast<size_t>(NDISSIPATION) * nall, 0.0);
   if (thermal && heat_surface) std::fill_n(hsurf, 3 * static_cast<size_t>(nall), 0.0);
   // the pair streams are written in place (no push_back: building a record on the stack
@@ -169,7 +171,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
 template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
 {
   const double *radius = atom->radius;
-  const int *type = atom->type;
+  const double *g = twoGa;
   const double *vx = atom->v[0], *wx = atom->omega[0];    // (rows of 3)
   const double dt = update->dt;
   const double face = cell.face;
@@ -182,7 +184,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
   // (no two pairs share an output: vectorised, gathers of the automata's rows), then their
   // face shares into d theta in the pairs' order (the same sums as one loop: bitwise)
   constexpr size_t chunk = 256;
-  double wdr[chunk];
+  double wqa[chunk], wqb[chunk];
   for (size_t c0 = k0; c0 < k1; c0 += chunk) {
     const size_t c1 = MIN(c0 + chunk, k1);
 #if defined(__GNUC__) && !defined(__clang__)
@@ -204,16 +206,19 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
       const double rm = mid_step_length<D>(n, r, dv, dt);
       const double sm = rm * pinv;
       double twist;
-      // S0 dr (S0 = face r0^2)
-      wdr[k - c0] = face * r0 * r0 *
+      // S0 dr (S0 = face r0^2), a's and b's shares
+      const double w = face * r0 * r0 *
           pair_motion<D>(n, r, 1.0 / rm, va, vb, wa, wb, pa * sm, pb * sm, dt, tvs[k], twist);
       if (D == 3) tw[k] = twist;
+      // a's share wa = a_b d_a / (a_b d_a + a_a d_b) of the law (ElasticLaw::pair_law)
+      const double ga = g[a] * radius[b], gb = g[b] * radius[a];
+      const double sa = gb / (ga + gb);
+      wqa[k - c0] = w * sa;
+      wqb[k - c0] = w * (1.0 - sa);
     }
     for (size_t k = c0; k < c1; k++) {
-      const int a = pat[k].a, b = pat[k].b;
-      const PairLaw law = elastic.law(type[a], type[b], radius[a], radius[b]);
-      dtheta[a] += wdr[k - c0] * law.wa;    // (1/Omega once per automaton, kinematic_pass)
-      dtheta[b] += wdr[k - c0] * law.wb;
+      dtheta[pat[k].a] += wqa[k - c0];    // (1/Omega once per automaton, kinematic_pass)
+      dtheta[pat[k].b] += wqb[k - c0];
     }
   }
 }

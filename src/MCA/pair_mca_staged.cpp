@@ -92,17 +92,17 @@ inline void PairMCA::note_mean_shift(const PairArrays &A, const ActivePair<D> &p
 }
 
 /* ----------------------------------------------------------------------
-   the ligament mean stress of automaton i after changes of its tensor's face-moment trace,
-   its plane-strain sigma_zz and its lost face area: the mean the stored energy sees
-   (energy_pass) once the corrections are made
+   the ligament mean stress of automaton i after changes of its tensor's face-moment trace
+   and of its lost face area: the mean the stored energy sees (energy_pass) once the
+   corrections are made
 ------------------------------------------------------------------------- */
 
-double PairMCA::shifted_mean(int i, double trace, double zz, double lost) const
+double PairMCA::shifted_mean(int i, double trace, double lost) const
 {
   const int t = atom->type[i];
   // 2D: sigma_zz = nu (sigma_xx + sigma_yy) + its plastic part follows the in-plane trace
   const double c = (domain->dimension == 2) ? 1.0 + elastic.nu_zz[t] : 1.0;
-  const double mean = smean[i] + (c * trace * invvol[i] + zz) / 3.0;
+  const double mean = smean[i] + c * trace * invvol[i] / 3.0;
   const double l = lig[i] + lost;
   if (l == 0.0) return mean;
   const double phi = ligament_fraction(i, l);
@@ -112,26 +112,28 @@ double PairMCA::shifted_mean(int i, double trace, double zz, double lost) const
 /* ----------------------------------------------------------------------
    staged pass 3: the corrections' tallies are each pair's energy drop at the trial mean
    stresses (modification_work); they also moved the automata's mean stresses (mshift), and
-   with them every pair's mean-stress part and each automaton's own energy (eq. of
-   ElasticLaw::pair_energy, automaton_energy). That change is tallied here, so that the
+   with them every pair's mean-stress part and each automaton's own energy
+   (ElasticLaw::pair_energy, automaton_energy). That change is tallied here, so that the
    tallies are the stored energy's exact drop from the trial state to the final one. It goes
    to the channels by their shares of the change of the mean.
 ------------------------------------------------------------------------- */
 
 template <int D> void PairMCA::mean_shift_pass()
 {
-  const int nlocal = atom->nlocal;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   if (force->newton_pair) reverse(CommStage().add(flat(mshift), NMEANSHIFT));
   const int *type = atom->type;
+  int nmoved = 0;
   for (int i = 0; i < nlocal; i++) {
     const double *m = mshift[i];
     mfin[i] = lmean[i];
-    ffrac[i] = 0.0;
-    if (m[0] == 0.0 && m[1] == 0.0 && m[2] == 0.0 && m[3] == 0.0 && m[4] == 0.0) continue;
+    ffrac[i] = -1.0;
+    if (m[0] == 0.0 && m[1] == 0.0 && m[2] == 0.0 && m[3] == 0.0) continue;
+    nmoved++;
     const double lost = m[MS_LOST] + m[MS_LOST + 1];
-    mfin[i] = shifted_mean(i, m[MS_TRACE] + m[MS_TRACE + 1], m[MS_ZZ], lost);
-    const double dpl = std::fabs(shifted_mean(i, m[MS_TRACE], m[MS_ZZ], m[MS_LOST]) - lmean[i]);
-    const double dfc = std::fabs(shifted_mean(i, m[MS_TRACE + 1], 0.0, m[MS_LOST + 1]) - lmean[i]);
+    mfin[i] = shifted_mean(i, m[MS_TRACE] + m[MS_TRACE + 1], lost);
+    const double dpl = std::fabs(shifted_mean(i, m[MS_TRACE], m[MS_LOST]) - lmean[i]);
+    const double dfc = std::fabs(shifted_mean(i, m[MS_TRACE + 1], m[MS_LOST + 1]) - lmean[i]);
     ffrac[i] = (dpl + dfc > 0.0) ? dfc / (dpl + dfc) : 0.0;
     const double vol = cell_volume(i);
     const double e = elastic.automaton_energy(ligament_fraction(i) * vol, type[i], lmean[i]) -
@@ -140,30 +142,32 @@ template <int D> void PairMCA::mean_shift_pass()
     wdis[i][W_FRAC] += ffrac[i] * e;
   }
   forward(CommStage().add(mfin, 1).add(ffrac, 1));
+  for (int i = nlocal; i < nall && nmoved == 0; i++) nmoved += (ffrac[i] >= 0.0);
+  if (nmoved == 0) return;
+  // every pair of an automaton whose mean moved: its mean-stress part at the final means
   const int nforced = force->newton_pair ? INT_MAX : nlocal;
-  const PairStreams<D> ap = pairs<D>();
   const double face = cell.face;
   for (size_t k = 0; k < nactive; k++) {
     const int a = pair_atoms[k].a, b = pair_atoms[k].b;
-    if (mfin[a] == lmean[a] && mfin[b] == lmean[b]) continue;
-    const ActivePair<D> p = ap[k];
+    const double fa = ffrac[a], fb = ffrac[b];
+    if (fa < 0.0 && fb < 0.0) continue;
     const int ta = type[a], tb = type[b];
     const double ra = atom->radius[a], rb = atom->radius[b];
     const PairLaw law = elastic.law(ta, tb, ra, rb);
     const double S0 = face * (ra + rb) * (ra + rb);
-    const double e = elastic.pair_energy<D>(p.h, law, S0, ta, tb, lmean[a], lmean[b]) -
-        elastic.pair_energy<D>(p.h, law, S0, ta, tb, mfin[a], mfin[b]);
-    // to each automaton by its share of the change of the pair's mean-stress part
-    const double sa = std::fabs(law.wa * elastic.cmean[ta] * (mfin[a] - lmean[a]));
-    const double sb = std::fabs(law.wb * elastic.cmean[tb] * (mfin[b] - lmean[b]));
-    const double fa = (sa + sb > 0.0) ? sa / (sa + sb) : 0.5;
+    const double e =
+        elastic.mean_shift_energy(pair_h[k], law, S0, ta, tb, lmean[a], lmean[b], mfin[a], mfin[b]);
+    // to the automaton whose mean moved, half to each if both did
+    const double wa = (fb < 0.0) ? 1.0 : (fa < 0.0) ? 0.0 : 0.5;
     if (a < nforced) {
-      wdis[a][W_PLAS] += fa * e * (1.0 - ffrac[a]);
-      wdis[a][W_FRAC] += fa * e * ffrac[a];
+      const double c = fa > 0.0 ? fa : 0.0;
+      wdis[a][W_PLAS] += wa * e * (1.0 - c);
+      wdis[a][W_FRAC] += wa * e * c;
     }
     if (b < nforced) {
-      wdis[b][W_PLAS] += (1.0 - fa) * e * (1.0 - ffrac[b]);
-      wdis[b][W_FRAC] += (1.0 - fa) * e * ffrac[b];
+      const double c = fb > 0.0 ? fb : 0.0;
+      wdis[b][W_PLAS] += (1.0 - wa) * e * (1.0 - c);
+      wdis[b][W_FRAC] += (1.0 - wa) * e * c;
     }
   }
 }
@@ -246,7 +250,8 @@ MCA_HOT_LOOP void PairMCA::atom_stage()
       lmean[i] = ligament_mean(i, smean[i]);
       if (twod) {
         const double zp = ti[2] - elastic.sigma_zz(type[i], ti[0], ti[1], 0.0);
-        mshift[i][MS_ZZ] = zp - s[i][S_ZZPL];
+        // (as the trace that moves the mean as much: shifted_mean)
+        mshift[i][MS_TRACE] = (zp - s[i][S_ZZPL]) / ((1.0 + elastic.nu_zz[type[i]]) * invvol[i]);
         s[i][S_ZZPL] = zp;
       }
       if (bond) dwv[i] = si[S_DW];
