@@ -289,13 +289,8 @@ TEST(Dissipation, correction_step_tallies_the_exact_energy_drop)
 double isochoric_flow_error(int dim)
 {
   Sim sim(MPI_COMM_SELF);
-  sim.cmd(std::string("units si\ndimension ") + (dim == 2 ? "2" : "3") +
-          "\nboundary p p p\natom_style sphere\natom_modify map array\ncomm_modify vel yes\n" +
-          (dim == 2
-               ? "lattice hex " + num(D) + "\nregion box block 0 10 0 6 -0.5 0.5\n"
-               : "lattice fcc " + num(D * std::sqrt(2.0)) + "\nregion box block 0 5 0 5 0 5\n") +
-          "create_box 2 box\ncreate_atoms 1 box\nset type 1 diameter " + num(D) +
-          "\nneighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + plastic_file() +
+  sim.cmd((dim == 2 ? hex_block_2d(10, 12, D, "p p p") : fcc_block_3d(5, 5, 5, D, "p p p")) +
+          "neighbor 1.0e-4 bin\npair_style mca\npair_coeff * * " + plastic_file() +
           " BILIN BILIN\nfix 1 all nve/sphere\n" + (dim == 2 ? "fix 2 all enforce2d\n" : "") +
           "timestep 1.0e-8\ncompute en all mca/energy\ncompute k all ke\ncompute re all "
           "erotate/sphere\ncompute p all pressure NULL virial\nthermo_style custom step pe\n" +

@@ -639,7 +639,7 @@ template <int D> void PairMCA::step(bool update_state, bool staged)
     atom_stage();
     correction_pass<D>();
     if (bond) fracture_pass<D>();
-    mean_shift_pass<D>();
+    mean_shift_pass();
   } else {
     force_pass<D>(update_state);
   }

@@ -395,7 +395,7 @@ class PairMCA : public Pair {
   template <int D> void force_pass(bool update_state);
   template <int D> void correction_pass();
   template <int D> void fracture_pass();
-  template <int D> void mean_shift_pass();
+  void mean_shift_pass();
   template <int D>
   void note_mean_shift(const PairArrays &A, const ActivePair<D> &p, const double *h0, int channel);
   double shifted_mean(int i, double trace, double lost) const;

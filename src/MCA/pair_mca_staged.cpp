@@ -118,7 +118,7 @@ double PairMCA::shifted_mean(int i, double trace, double lost) const
    to the channels by their shares of the change of the mean.
 ------------------------------------------------------------------------- */
 
-template <int D> void PairMCA::mean_shift_pass()
+void PairMCA::mean_shift_pass()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   if (force->newton_pair) reverse(CommStage().add(flat(mshift), NMEANSHIFT));
@@ -415,5 +415,3 @@ template void PairMCA::correction_pass<2>();
 template void PairMCA::correction_pass<3>();
 template void PairMCA::fracture_pass<2>();
 template void PairMCA::fracture_pass<3>();
-template void PairMCA::mean_shift_pass<2>();
-template void PairMCA::mean_shift_pass<3>();
