@@ -37,8 +37,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   double **firsthist = fix_history->firstvalue;
 
   for (int i = 0; i < nall; i++) dtheta[i] = 0.0;
-  if (update_state)
-    for (int i = 0; i < nall; i++) twoGa[i] = elastic.twoG[type[i]];
+  for (int i = 0; i < nall; i++) twoGa[i] = elastic.twoG[type[i]];
   if (nall) std::fill_n(wdis[0], static_cast<size_t>(NDISSIPATION) * nall, 0.0);
   if (thermal && heat_surface) std::fill_n(hsurf, 3 * static_cast<size_t>(nall), 0.0);
   // the pair streams are written in place (no push_back: building a record on the stack
@@ -126,7 +125,11 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
       g.r = r;
       // n = (x_b - x_a) / r once here: the later loops need no division for it
       for (int d = 0; d < D; d++) g.n[d] = (flip ? -dij[d] : dij[d]) * rinv;
-      arms[na - nmoved] = {radius[a] * (1.0 + h[H_EPSA]), radius[b] * (1.0 + h[H_EPSB])};
+      // a's share wa = a_b d_a / (a_b d_a + a_a d_b) of the law (ElasticLaw::pair_law), one
+      // half between automata of one material and size (the division gives it exactly)
+      const double ga = twoGa[a] * radius[b], gb = twoGa[b] * radius[a];
+      arms[na - nmoved] = {radius[a] * (1.0 + h[H_EPSA]), radius[b] * (1.0 + h[H_EPSB]),
+                           ga == gb ? 0.5 : gb / (ga + gb)};
       na++;
     }
     // the motion of each block of new pairs while their records are in cache
@@ -171,7 +174,6 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
 template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
 {
   const double *radius = atom->radius;
-  const double *g = twoGa;
   const double *vx = atom->v[0], *wx = atom->omega[0];    // (rows of 3)
   const double dt = update->dt;
   const double face = cell.face;
@@ -210,9 +212,7 @@ template <int D> MCA_HOT_LOOP void PairMCA::motion_pass(size_t k0, size_t k1)
       const double w = face * r0 * r0 *
           pair_motion<D>(n, r, 1.0 / rm, va, vb, wa, wb, pa * sm, pb * sm, dt, tvs[k], twist);
       if (D == 3) tw[k] = twist;
-      // a's share wa = a_b d_a / (a_b d_a + a_a d_b) of the law (ElasticLaw::pair_law)
-      const double ga = g[a] * radius[b], gb = g[b] * radius[a];
-      const double sa = gb / (ga + gb);
+      const double sa = arms[k - k0].sa;
       wqa[k - c0] = w * sa;
       wqb[k - c0] = w * (1.0 - sa);
     }
