@@ -86,7 +86,6 @@ PairMCA::PairMCA(LAMMPS *lmp) : Pair(lmp)
 
   nmax = 0;
   de = stress = counts = nullptr;
-  twoGa = nullptr;
   dtheta = emean = lmean = mfin = ffrac = invvol = Mfac = smean = nullptr;
   wdis = nullptr;
   hq = hsurf = nullptr;
@@ -130,7 +129,6 @@ void PairMCA::destroy_scratch()
   memory->destroy(stress);
   memory->destroy(counts);
   memory->destroy(dtheta);
-  memory->destroy(twoGa);
   memory->destroy(emean);
   memory->destroy(lig);
   memory->destroy(lmean);
@@ -562,7 +560,6 @@ void PairMCA::grow_scratch()
   memory->create(stress, nmax, 6, "pair:mca:stress");
   memory->create(counts, nmax, 4, "pair:mca:counts");
   memory->create(dtheta, nmax, "pair:mca:dtheta");
-  memory->create(twoGa, nmax, "pair:mca:twoGa");
   memory->create(emean, nmax, "pair:mca:emean");
   memory->create(lig, nmax, "pair:mca:lig");
   memory->create(lmean, nmax, "pair:mca:lmean");
@@ -783,11 +780,11 @@ void *PairMCA::extract(const char *str, int &dim)
 double PairMCA::memory_usage()
 {
   // per-automaton scratch: de, stress, tens (6 each), counts (4), wdis (4), hq and hsurf (5),
-  // mshift (4), lig, dtheta, twoGa, emean, lmean, mfin, ffrac, invvol, Mfac, smean, depsv, dwv, tseq,
+  // mshift (4), lig, dtheta, emean, lmean, mfin, ffrac, invvol, Mfac, smean, depsv, dwv, tseq,
   // hot; per-pair scratch: the active pairs, their contact-point velocities and (3D) twists,
   // and (staged step) their automata and the list of the partly linked ones
   const double atoms = static_cast<double>(nmax) *
-      ((6 + 6 + 6 + 4 + 4 + 5 + 4 + 13) * sizeof(double) + sizeof(char));
+      ((6 + 6 + 6 + 4 + 4 + 5 + 4 + 12) * sizeof(double) + sizeof(char));
   const double pairs = static_cast<double>(pair_h.capacity()) * sizeof(double *) +
       static_cast<double>(geometry2.capacity()) * sizeof(PairGeometry<2>) +
       static_cast<double>(geometry3.capacity()) * sizeof(PairGeometry<3>) +

@@ -189,7 +189,6 @@ class PairMCA : public Pair {
                             // (add_face_moments; the tensor: tensor_from_moments)
   double **counts;          // linked pairs, contact pairs, linked area, all pairs area
   double *dtheta;           // volumetric strain increment (forward-communicated)
-  double *twoGa;            // 2G of each automaton's material (kinematic_pass: the faces' shares)
   double *emean;            // ligament mean stress of the final tensor (energy steps: the
                             // stored energy; forward-communicated)
   double *lig;              // face area of the pairs that does not carry their normal traction

@@ -37,7 +37,6 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
   double **firsthist = fix_history->firstvalue;
 
   for (int i = 0; i < nall; i++) dtheta[i] = 0.0;
-  for (int i = 0; i < nall; i++) twoGa[i] = elastic.twoG[type[i]];
   if (nall) std::fill_n(wdis[0], static_cast<size_t>(NDISSIPATION) * nall, 0.0);
   if (thermal && heat_surface) std::fill_n(hsurf, 3 * static_cast<size_t>(nall), 0.0);
   // the pair streams are written in place (no push_back: building a record on the stack
@@ -127,7 +126,9 @@ template <int D> MCA_HOT_LOOP void PairMCA::kinematic_pass(bool update_state)
       for (int d = 0; d < D; d++) g.n[d] = (flip ? -dij[d] : dij[d]) * rinv;
       // a's share wa = a_b d_a / (a_b d_a + a_a d_b) of the law (ElasticLaw::pair_law), one
       // half between automata of one material and size (the division gives it exactly)
-      const double ga = twoGa[a] * radius[b], gb = twoGa[b] * radius[a];
+      const double twoG_a = elastic.twoG[flip ? jtype : itype];
+      const double twoG_b = elastic.twoG[flip ? itype : jtype];
+      const double ga = twoG_a * radius[b], gb = twoG_b * radius[a];
       arms[na - nmoved] = {radius[a] * (1.0 + h[H_EPSA]), radius[b] * (1.0 + h[H_EPSB]),
                            ga == gb ? 0.5 : gb / (ga + gb)};
       na++;
